@@ -1,0 +1,437 @@
+//! Diagnostics: located errors and warnings, as values.
+//!
+//! Every problem kinc finds in a robot file becomes a [`Diagnostic`]: a severity, a stable
+//! [`Code`], a message, the [`Span`] of the offending element or attribute and, where one
+//! exists, a hint saying what would fix it. Diagnostics are rendered rustc-style by
+//! [`render`] (with `--> path:line:col`) or as JSON objects by [`Diagnostic::to_json`].
+//!
+//! # Example
+//!
+//! ```
+//! use kinc::diag::{Code, Diagnostic, SourceFile, Span};
+//!
+//! let file = SourceFile::new("arm.urdf", "<robot name=\"arm\">\n  <link/>\n</robot>\n");
+//! let span = file.span(21, 28);
+//! let d = Diagnostic::error(Code::MissingAttribute, "<link> has no `name` attribute", span)
+//!     .with_hint("add name=\"...\"");
+//! let text = kinc::diag::render(&file, &[d], false);
+//! assert!(text.contains("--> arm.urdf:2:3"));
+//! ```
+
+use std::fmt;
+use std::ops::Range;
+
+/// How serious a diagnostic is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Severity {
+    /// The file is usable; something looks suspicious.
+    Warning,
+    /// The file cannot be used as it is.
+    Error,
+}
+
+impl Severity {
+    /// The lowercase name used in rendered and JSON output.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Severity::Warning => "warning",
+            Severity::Error => "error",
+        }
+    }
+}
+
+macro_rules! codes {
+    ($($(#[$doc:meta])* $variant:ident => $text:literal,)*) => {
+        /// A stable, machine-readable identifier of a kind of problem.
+        ///
+        /// The kebab-case text (see [`Code::as_str`]) is part of kinc's interface: scripts may
+        /// match on it, and it never changes meaning.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        #[non_exhaustive]
+        pub enum Code {
+            $($(#[$doc])* $variant,)*
+        }
+
+        impl Code {
+            /// The stable kebab-case text of the code.
+            pub fn as_str(self) -> &'static str {
+                match self {
+                    $(Code::$variant => $text,)*
+                }
+            }
+
+            /// Every code, in declaration order.
+            pub const ALL: &'static [Code] = &[$(Code::$variant,)*];
+        }
+    };
+}
+
+codes! {
+    /// The file could not be read.
+    Io => "io",
+    /// The file is empty or holds only whitespace and comments.
+    EmptyFile => "empty-file",
+    /// The file is not UTF-8 text.
+    NotText => "not-text",
+    /// The file extension names no format kinc reads.
+    UnknownFormat => "unknown-format",
+    /// The XML or YAML is malformed.
+    Syntax => "syntax",
+    /// The root XML element is not `<robot>`.
+    NotARobot => "not-a-robot",
+    /// A required attribute or key is absent.
+    MissingAttribute => "missing-attribute",
+    /// A key that the format does not define.
+    UnknownKey => "unknown-key",
+    /// A value of the wrong type (a list where a number belongs, say).
+    WrongType => "wrong-type",
+    /// Text that is not a number where a number belongs.
+    BadNumber => "bad-number",
+    /// A vector with the wrong number of components.
+    WrongCount => "wrong-count",
+    /// NaN or an infinity.
+    NonFinite => "non-finite",
+    /// A unit kinc does not know.
+    UnknownUnit => "unknown-unit",
+    /// A joint type kinc does not know.
+    UnknownJointType => "unknown-joint-type",
+    /// A value outside its allowed range (a negative velocity limit, say).
+    BadValue => "bad-value",
+    /// The robot has no links.
+    NoLinks => "no-links",
+    /// Two links share a name.
+    DuplicateLink => "duplicate-link",
+    /// Two joints share a name.
+    DuplicateJoint => "duplicate-joint",
+    /// A frame or camera reuses a name taken by a link, frame or camera.
+    DuplicateName => "duplicate-name",
+    /// A reference to a link that does not exist.
+    UnknownLink => "unknown-link",
+    /// A reference to a joint that does not exist.
+    UnknownJoint => "unknown-joint",
+    /// A reference to a link or frame that does not exist.
+    UnknownFrame => "unknown-frame",
+    /// A link is the child of two joints.
+    TwoParents => "two-parents",
+    /// A joint's parent and child are the same link.
+    SelfLoop => "self-loop",
+    /// The joints form a cycle.
+    Cycle => "cycle",
+    /// More than one link has no parent.
+    MultipleRoots => "multiple-roots",
+    /// A moving joint with a zero axis.
+    ZeroAxis => "zero-axis",
+    /// A joint axis that is not of unit length (it is normalised).
+    AxisNotUnit => "axis-not-unit",
+    /// A revolute or prismatic joint without position limits.
+    MissingLimits => "missing-limits",
+    /// A lower limit above the upper limit.
+    LimitsInverted => "limits-inverted",
+    /// A mimic joint that follows itself through a chain of mimics.
+    MimicCycle => "mimic-cycle",
+    /// A mimic joint that follows a fixed joint.
+    MimicFixed => "mimic-fixed",
+    /// A camera with a non-positive focal length or image size.
+    BadCamera => "bad-camera",
+    /// The default chain does not connect its base and tip.
+    BadChain => "bad-chain",
+}
+
+impl fmt::Display for Code {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// A location in a source file: a byte range plus its 1-based line and column.
+///
+/// `line == 0` means "no location" (for robots built in code rather than read from a file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub struct Span {
+    /// Byte offset of the first byte.
+    pub start: usize,
+    /// Byte offset one past the last byte.
+    pub end: usize,
+    /// 1-based line of `start`; 0 when unknown.
+    pub line: u32,
+    /// 1-based column (in characters) of `start`; 0 when unknown.
+    pub column: u32,
+}
+
+impl Span {
+    /// The span of something with no source location.
+    pub const NONE: Span = Span {
+        start: 0,
+        end: 0,
+        line: 0,
+        column: 0,
+    };
+
+    /// Whether this span points into a file.
+    pub fn is_known(&self) -> bool {
+        self.line > 0
+    }
+
+    /// The byte range of the span.
+    pub fn range(&self) -> Range<usize> {
+        self.start..self.end
+    }
+}
+
+/// A source file's path and text, used to locate and render diagnostics.
+#[derive(Debug, Clone)]
+pub struct SourceFile {
+    /// The path as given by the user (shown in `-->` lines).
+    pub path: String,
+    /// The whole text of the file.
+    pub text: String,
+    line_starts: Vec<usize>,
+}
+
+impl SourceFile {
+    /// Wraps a path and its text.
+    pub fn new(path: impl Into<String>, text: impl Into<String>) -> Self {
+        let text = text.into();
+        let mut line_starts = vec![0];
+        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        SourceFile {
+            path: path.into(),
+            text,
+            line_starts,
+        }
+    }
+
+    /// The span of bytes `start..end`, with line and column computed from the text.
+    ///
+    /// Offsets past the end are clamped, and offsets inside a UTF-8 sequence are moved back to
+    /// its first byte, so any pair of offsets gives a valid span.
+    pub fn span(&self, start: usize, end: usize) -> Span {
+        let start = self.floor_char_boundary(start.min(self.text.len()));
+        let end = self.floor_char_boundary(end.clamp(start, self.text.len()));
+        let line_index = match self.line_starts.binary_search(&start) {
+            Ok(i) => i,
+            Err(i) => i - 1,
+        };
+        let line_start = self.line_starts[line_index];
+        let column = self.text[line_start..start].chars().count() + 1;
+        Span {
+            start,
+            end,
+            line: line_index as u32 + 1,
+            column: column as u32,
+        }
+    }
+
+    /// The span starting at 1-based `line` and `column` (in characters), `len` bytes long.
+    pub fn span_at(&self, line: usize, column: usize, len: usize) -> Span {
+        let Some(&line_start) = self.line_starts.get(line.saturating_sub(1)) else {
+            return self.span(self.text.len(), self.text.len());
+        };
+        let offset = self.text[line_start..]
+            .char_indices()
+            .nth(column.saturating_sub(1))
+            .map_or(self.text.len(), |(i, _)| line_start + i);
+        self.span(offset, offset + len)
+    }
+
+    fn floor_char_boundary(&self, mut i: usize) -> usize {
+        while i > 0 && !self.text.is_char_boundary(i) {
+            i -= 1;
+        }
+        i
+    }
+}
+
+/// One problem found in a robot file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// Error or warning.
+    pub severity: Severity,
+    /// Stable identifier of the kind of problem.
+    pub code: Code,
+    /// What is wrong, naming the element.
+    pub message: String,
+    /// Where it is.
+    pub span: Span,
+    /// A short label shown under the highlighted source.
+    pub label: Option<String>,
+    /// What would fix it.
+    pub hint: Option<String>,
+}
+
+impl Diagnostic {
+    /// An error at `span`.
+    pub fn error(code: Code, message: impl Into<String>, span: Span) -> Self {
+        Diagnostic {
+            severity: Severity::Error,
+            code,
+            message: message.into(),
+            span,
+            label: None,
+            hint: None,
+        }
+    }
+
+    /// A warning at `span`.
+    pub fn warning(code: Code, message: impl Into<String>, span: Span) -> Self {
+        Diagnostic {
+            severity: Severity::Warning,
+            ..Diagnostic::error(code, message, span)
+        }
+    }
+
+    /// Adds a hint saying what would fix the problem.
+    pub fn with_hint(mut self, hint: impl Into<String>) -> Self {
+        self.hint = Some(hint.into());
+        self
+    }
+
+    /// Adds a label shown under the highlighted source.
+    pub fn with_label(mut self, label: impl Into<String>) -> Self {
+        self.label = Some(label.into());
+        self
+    }
+
+    /// Whether this is an error (rather than a warning).
+    pub fn is_error(&self) -> bool {
+        self.severity == Severity::Error
+    }
+
+    /// The diagnostic as a JSON object with `severity, code, message, file, line, column`
+    /// (and `hint` when there is one). `line` and `column` are `null` when unknown.
+    pub fn to_json(&self, file: &str) -> serde_json::Value {
+        let known = self.span.is_known();
+        serde_json::json!({
+            "severity": self.severity.as_str(),
+            "code": self.code.as_str(),
+            "message": self.message,
+            "file": file,
+            "line": known.then_some(self.span.line),
+            "column": known.then_some(self.span.column),
+            "hint": self.hint,
+        })
+    }
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}[{}]: {}",
+            self.severity.as_str(),
+            self.code,
+            self.message
+        )?;
+        if self.span.is_known() {
+            write!(f, " (line {}, column {})", self.span.line, self.span.column)?;
+        }
+        Ok(())
+    }
+}
+
+/// Whether any diagnostic in the list is an error.
+pub fn has_errors(diagnostics: &[Diagnostic]) -> bool {
+    diagnostics.iter().any(Diagnostic::is_error)
+}
+
+/// Renders diagnostics rustc-style, each with a `--> path:line:col` line and the source
+/// excerpt. `color` adds ANSI colours.
+pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
+    use annotate_snippets::{AnnotationKind, Group, Level, Renderer, Snippet};
+
+    let renderer = if color {
+        Renderer::styled()
+    } else {
+        Renderer::plain()
+    };
+    let mut out = String::new();
+    for d in diagnostics {
+        let level = match d.severity {
+            Severity::Error => Level::ERROR,
+            Severity::Warning => Level::WARNING,
+        };
+        let mut group = Group::with_title(level.primary_title(&d.message).id(d.code.as_str()));
+        if d.span.is_known() {
+            let mut annotation = AnnotationKind::Primary.span(d.span.range());
+            if let Some(label) = &d.label {
+                annotation = annotation.label(label.as_str());
+            }
+            group = group.element(
+                Snippet::source(file.text.as_str())
+                    .path(file.path.as_str())
+                    .annotation(annotation),
+            );
+        } else {
+            group = group.element(annotate_snippets::Origin::path(file.path.as_str()));
+        }
+        if let Some(hint) = &d.hint {
+            group = group.element(Level::HELP.message(hint.as_str()));
+        }
+        out.push_str(&renderer.render(&[group]));
+        out.push_str("\n\n");
+    }
+    out
+}
+
+/// The candidate closest to `name`, when one is close enough to be a likely typo.
+///
+/// ```
+/// assert_eq!(kinc::diag::did_you_mean("lenght", ["length", "angle"]), Some("length"));
+/// assert_eq!(kinc::diag::did_you_mean("xyz", ["length", "angle"]), None);
+/// ```
+pub fn did_you_mean<'a>(
+    name: &str,
+    candidates: impl IntoIterator<Item = &'a str>,
+) -> Option<&'a str> {
+    candidates
+        .into_iter()
+        .map(|c| (strsim::jaro_winkler(name, c), c))
+        .filter(|(score, _)| *score > 0.8)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, c)| c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spans_count_lines_and_characters() {
+        let f = SourceFile::new("x", "ab\nçd e\n");
+        let s = f.span(6, 7);
+        assert_eq!((s.line, s.column), (2, 3));
+        assert_eq!(f.span_at(2, 3, 1), s);
+        // An offset inside a multi-byte character snaps back to its start.
+        assert_eq!(f.span(4, 5).column, 1);
+        // Offsets past the end are clamped.
+        assert_eq!(f.span(100, 200).start, f.text.len());
+    }
+
+    #[test]
+    fn render_points_at_path_line_column() {
+        let f = SourceFile::new("r.urdf", "<robot>\n  <joint name=\"j\"/>\n</robot>\n");
+        let d = Diagnostic::error(
+            Code::MissingAttribute,
+            "joint `j` has no type",
+            f.span(10, 27),
+        )
+        .with_hint("add type=\"revolute\"");
+        let text = render(&f, &[d], false);
+        assert!(
+            text.contains("error[missing-attribute]: joint `j` has no type"),
+            "{text}"
+        );
+        assert!(text.contains("--> r.urdf:2:3"), "{text}");
+        assert!(text.contains("help: add type"), "{text}");
+    }
+
+    #[test]
+    fn codes_are_unique_kebab_case() {
+        let mut seen = std::collections::HashSet::new();
+        for code in Code::ALL {
+            let s = code.as_str();
+            assert!(seen.insert(s), "duplicate code {s}");
+            assert!(s.chars().all(|c| c.is_ascii_lowercase() || c == '-'), "{s}");
+        }
+    }
+}

@@ -1,0 +1,352 @@
+//! The validated kinematic tree and its queries.
+//!
+//! A [`Model`] is only made by [`crate::valid::validate`], so its invariants hold: names are
+//! unique, every reference resolves, there is exactly one root, no cycles, unit axes, and mimic
+//! joints resolve to independent leaders.
+//!
+//! # Example
+//!
+//! ```
+//! let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+//! let loaded = kinc::front::load_str("planar_2r.yaml", &text);
+//! let model = loaded.model.expect("valid robot");
+//! assert_eq!(model.dof(), 2);
+//! let chain = model.chain("base", "tool").unwrap();
+//! assert_eq!(chain.dof(), 2);
+//! ```
+
+use crate::chain::{Chain, ChainError, Motion, MotionKind, Variable};
+use crate::geom::Frame;
+use crate::ir::{Camera, Joint, JointKind, Link, NamedFrame, Robot};
+use std::collections::HashMap;
+
+/// Index of a link in [`Robot::links`].
+pub type LinkId = usize;
+/// Index of a joint in [`Robot::joints`].
+pub type JointId = usize;
+
+/// What a frame name refers to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrameRef {
+    /// A link.
+    Link(LinkId),
+    /// A named fixed frame (index into [`Robot::frames`]).
+    Frame(usize),
+    /// A camera frame (index into [`Robot::cameras`]).
+    Camera(usize),
+}
+
+/// How a joint's position follows an independent joint: `q = multiplier · q_leader + offset`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coupling {
+    /// The independent joint that drives this one (the joint itself when it is not a mimic).
+    pub leader: JointId,
+    /// Gain on the leader's position.
+    pub multiplier: f64,
+    /// Offset.
+    pub offset: f64,
+}
+
+/// A validated robot: a tree of links and joints with named frames and cameras.
+#[derive(Debug, Clone)]
+pub struct Model {
+    robot: Robot,
+    root: LinkId,
+    links_by_name: HashMap<String, LinkId>,
+    joints_by_name: HashMap<String, JointId>,
+    frames_by_name: HashMap<String, FrameRef>,
+    parent_joint: Vec<Option<JointId>>,
+    child_joints: Vec<Vec<JointId>>,
+    couplings: Vec<Coupling>,
+}
+
+impl Model {
+    /// Builds the indices of a robot that has passed validation. Returns `None` when the
+    /// structural invariants do not hold (validation reports why).
+    pub(crate) fn build(robot: Robot) -> Option<Model> {
+        let links_by_name: HashMap<String, LinkId> = robot
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (l.name.clone(), i))
+            .collect();
+        let joints_by_name: HashMap<String, JointId> = robot
+            .joints
+            .iter()
+            .enumerate()
+            .map(|(i, j)| (j.name.clone(), i))
+            .collect();
+        let mut parent_joint = vec![None; robot.links.len()];
+        let mut child_joints = vec![Vec::new(); robot.links.len()];
+        for (i, j) in robot.joints.iter().enumerate() {
+            let parent = *links_by_name.get(&j.parent)?;
+            let child = *links_by_name.get(&j.child)?;
+            if parent_joint[child].replace(i).is_some() {
+                return None;
+            }
+            child_joints[parent].push(i);
+        }
+        let mut roots = (0..robot.links.len()).filter(|&l| parent_joint[l].is_none());
+        let root = roots.next()?;
+        if roots.next().is_some() {
+            return None;
+        }
+        let mut frames_by_name: HashMap<String, FrameRef> = links_by_name
+            .iter()
+            .map(|(n, &i)| (n.clone(), FrameRef::Link(i)))
+            .collect();
+        for (i, f) in robot.frames.iter().enumerate() {
+            frames_by_name.insert(f.name.clone(), FrameRef::Frame(i));
+        }
+        for (i, c) in robot.cameras.iter().enumerate() {
+            frames_by_name.insert(c.name.clone(), FrameRef::Camera(i));
+        }
+        let couplings = resolve_couplings(&robot, &joints_by_name)?;
+        let model = Model {
+            robot,
+            root,
+            links_by_name,
+            joints_by_name,
+            frames_by_name,
+            parent_joint,
+            child_joints,
+            couplings,
+        };
+        // Every link must reach the root (no cycles).
+        (0..model.robot.links.len())
+            .all(|l| model.joints_to_root(l).is_some())
+            .then_some(model)
+    }
+
+    /// The description this model was built from.
+    pub fn robot(&self) -> &Robot {
+        &self.robot
+    }
+
+    /// The robot's name.
+    pub fn name(&self) -> &str {
+        &self.robot.name
+    }
+
+    /// The root link (the one with no parent joint).
+    pub fn root(&self) -> &Link {
+        &self.robot.links[self.root]
+    }
+
+    /// The link with this name.
+    pub fn link(&self, name: &str) -> Option<LinkId> {
+        self.links_by_name.get(name).copied()
+    }
+
+    /// The joint with this name.
+    pub fn joint(&self, name: &str) -> Option<JointId> {
+        self.joints_by_name.get(name).copied()
+    }
+
+    /// What a link, frame or camera name refers to.
+    pub fn frame(&self, name: &str) -> Option<FrameRef> {
+        self.frames_by_name.get(name).copied()
+    }
+
+    /// All names that [`Model::frame`] resolves, sorted.
+    pub fn frame_names(&self) -> Vec<&str> {
+        let mut names: Vec<&str> = self.frames_by_name.keys().map(String::as_str).collect();
+        names.sort_unstable();
+        names
+    }
+
+    /// The joint whose child is `link` (`None` for the root).
+    pub fn parent_joint(&self, link: LinkId) -> Option<JointId> {
+        self.parent_joint[link]
+    }
+
+    /// The joints whose parent is `link`, in file order.
+    pub fn child_joints(&self, link: LinkId) -> &[JointId] {
+        &self.child_joints[link]
+    }
+
+    /// Links with no child joints, in file order.
+    pub fn leaves(&self) -> Vec<&Link> {
+        (0..self.robot.links.len())
+            .filter(|&l| self.child_joints[l].is_empty())
+            .map(|l| &self.robot.links[l])
+            .collect()
+    }
+
+    /// Joints from `link` up to the root, nearest first.
+    pub fn path_to_root(&self, link: LinkId) -> Vec<JointId> {
+        self.joints_to_root(link).unwrap_or_default()
+    }
+
+    fn joints_to_root(&self, mut link: LinkId) -> Option<Vec<JointId>> {
+        let mut path = Vec::new();
+        while let Some(j) = self.parent_joint[link] {
+            if path.len() > self.robot.joints.len() {
+                return None;
+            }
+            path.push(j);
+            link = self.link(&self.robot.joints[j].parent)?;
+        }
+        Some(path)
+    }
+
+    /// How joint `joint` is driven by an independent joint.
+    pub fn coupling(&self, joint: JointId) -> Coupling {
+        self.couplings[joint]
+    }
+
+    /// The independent joint variables of the whole robot, in file order: moving joints that
+    /// are not mimics.
+    pub fn independent_joints(&self) -> Vec<JointId> {
+        (0..self.robot.joints.len())
+            .filter(|&j| self.robot.joints[j].kind.is_moving() && self.couplings[j].leader == j)
+            .collect()
+    }
+
+    /// Degrees of freedom of the whole robot: the number of independent joint variables.
+    pub fn dof(&self) -> usize {
+        self.independent_joints().len()
+    }
+
+    /// The chain the file declares as its default, if any.
+    pub fn default_chain(&self) -> Option<Result<Chain, ChainError>> {
+        let spec = self.robot.default_chain.as_ref()?;
+        Some(self.chain(&spec.base, &spec.tip))
+    }
+
+    /// The chain commands use when not told one: the file's default chain, or the chain from
+    /// the root to the only leaf (including the leaf's frames when exactly one is attached).
+    pub fn main_chain(&self) -> Result<Chain, ChainError> {
+        if let Some(chain) = self.default_chain() {
+            return chain;
+        }
+        let leaves = self.leaves();
+        match leaves.as_slice() {
+            [leaf] => self.chain(&self.root().name, &leaf.name),
+            _ => Err(ChainError::Ambiguous {
+                leaves: leaves.iter().map(|l| l.name.clone()).collect(),
+            }),
+        }
+    }
+
+    /// The chain between two links or frames, for any two in the tree: it climbs from `base`
+    /// to the nearest common ancestor and descends to `tip`.
+    pub fn chain(&self, base: &str, tip: &str) -> Result<Chain, ChainError> {
+        let unknown = |name: &str| ChainError::UnknownFrame {
+            name: name.to_string(),
+            suggestion: crate::diag::did_you_mean(name, self.frame_names()).map(str::to_string),
+        };
+        let base_ref = self.frame(base).ok_or_else(|| unknown(base))?;
+        let tip_ref = self.frame(tip).ok_or_else(|| unknown(tip))?;
+        if base == tip {
+            return Err(ChainError::SameEnds {
+                name: base.to_string(),
+            });
+        }
+        let (base_link, base_offset) = self.attachment(base_ref);
+        let (tip_link, tip_offset) = self.attachment(tip_ref);
+
+        let up = self.path_to_root(base_link);
+        let down = self.path_to_root(tip_link);
+        // Drop the common part of the two paths (nearest the root).
+        let common = up
+            .iter()
+            .rev()
+            .zip(down.iter().rev())
+            .take_while(|(a, b)| a == b)
+            .count();
+        let up = &up[..up.len() - common];
+        let down = &down[..down.len() - common];
+
+        let mut chain = Chain::new(base, tip);
+        if base_ref != FrameRef::Link(base_link) {
+            let link = &self.robot.links[base_link];
+            chain.push(base_offset.inverse(), None, Frame::identity(), &link.name);
+        }
+        for &j in up {
+            let joint = &self.robot.joints[j];
+            let motion = self.motion(&mut chain.variables, j, -1.0);
+            chain.push(
+                Frame::identity(),
+                motion,
+                joint.origin.inverse(),
+                &joint.parent,
+            );
+        }
+        for &j in down.iter().rev() {
+            let joint = &self.robot.joints[j];
+            let motion = self.motion(&mut chain.variables, j, 1.0);
+            chain.push(joint.origin, motion, Frame::identity(), &joint.child);
+        }
+        if tip_ref != FrameRef::Link(tip_link) {
+            chain.push(tip_offset, None, Frame::identity(), tip);
+        }
+        Ok(chain)
+    }
+
+    /// The link a frame is fixed to, and the transform from that link to the frame.
+    pub fn attachment(&self, frame: FrameRef) -> (LinkId, Frame) {
+        match frame {
+            FrameRef::Link(l) => (l, Frame::identity()),
+            FrameRef::Frame(i) => {
+                let f: &NamedFrame = &self.robot.frames[i];
+                (self.links_by_name[&f.link], f.origin)
+            }
+            FrameRef::Camera(i) => {
+                let c: &Camera = &self.robot.cameras[i];
+                (self.links_by_name[&c.link], c.origin)
+            }
+        }
+    }
+
+    fn motion(&self, variables: &mut Vec<Variable>, j: JointId, sign: f64) -> Option<Motion> {
+        let joint: &Joint = &self.robot.joints[j];
+        let kind = match joint.kind {
+            JointKind::Fixed => return None,
+            JointKind::Prismatic => MotionKind::Translate,
+            JointKind::Revolute | JointKind::Continuous => MotionKind::Rotate,
+        };
+        let coupling = self.couplings[j];
+        let variable = match variables.iter().position(|v| v.joint == coupling.leader) {
+            Some(i) => i,
+            None => {
+                variables.push(Variable::of(self, coupling.leader));
+                variables.len() - 1
+            }
+        };
+        Some(Motion {
+            joint: joint.name.clone(),
+            kind,
+            axis: joint.axis,
+            variable,
+            scale: sign * coupling.multiplier,
+            offset: sign * coupling.offset,
+        })
+    }
+}
+
+/// Resolves every joint to its independent leader; `None` on a mimic cycle or dangling leader.
+fn resolve_couplings(
+    robot: &Robot,
+    joints_by_name: &HashMap<String, JointId>,
+) -> Option<Vec<Coupling>> {
+    (0..robot.joints.len())
+        .map(|start| {
+            let mut coupling = Coupling {
+                leader: start,
+                multiplier: 1.0,
+                offset: 0.0,
+            };
+            for _ in 0..=robot.joints.len() {
+                let Some(mimic) = &robot.joints[coupling.leader].mimic else {
+                    return Some(coupling);
+                };
+                // q = m·(m_l·q_ll + o_l) + o: compose outward-in.
+                coupling.offset += coupling.multiplier * mimic.offset;
+                coupling.multiplier *= mimic.multiplier;
+                coupling.leader = *joints_by_name.get(&mimic.joint)?;
+            }
+            None
+        })
+        .collect()
+}

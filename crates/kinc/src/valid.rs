@@ -1,0 +1,542 @@
+//! Validation: one pass over the IR, whatever front-end produced it.
+//!
+//! [`validate`] checks names, references, tree structure, axes, limits, mimics, cameras and the
+//! default chain, normalises joint axes, and builds the [`Model`] when there is no error.
+//!
+//! # Example
+//!
+//! ```
+//! use kinc::ir::{Joint, JointKind, Link, Robot};
+//! let mut robot = Robot::new("bad");
+//! robot.links.push(Link::new("base"));
+//! robot.joints.push(Joint::new("j1", JointKind::Fixed, "base", "missing"));
+//! let v = kinc::valid::validate(robot);
+//! assert!(v.model.is_none());
+//! assert_eq!(v.diagnostics[0].code, kinc::diag::Code::UnknownLink);
+//! ```
+
+use crate::diag::{Code, Diagnostic, Span, did_you_mean};
+use crate::ir::{JointKind, Robot};
+use crate::model::Model;
+use std::collections::HashMap;
+
+/// Axes whose length differs from 1 by more than this are reported (and normalised).
+pub const AXIS_UNIT_TOLERANCE: f64 = 1e-9;
+
+/// The outcome of validation.
+#[derive(Debug)]
+pub struct Validated {
+    /// The checked model, when there were no errors.
+    pub model: Option<Model>,
+    /// Errors and warnings, in the order found.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Validates a robot description and builds its model.
+pub fn validate(mut robot: Robot) -> Validated {
+    let mut out = Vec::new();
+    check_names(&robot, &mut out);
+    check_references(&robot, &mut out);
+    check_structure(&robot, &mut out);
+    check_joints(&mut robot, &mut out);
+    check_mimics(&robot, &mut out);
+    check_attachments(&robot, &mut out);
+    let model = if crate::diag::has_errors(&out) {
+        None
+    } else {
+        Model::build(robot)
+    };
+    if let Some(model) = &model {
+        check_default_chain(model, &mut out);
+    }
+    let model = model.filter(|_| !crate::diag::has_errors(&out));
+    Validated {
+        model,
+        diagnostics: out,
+    }
+}
+
+fn check_names(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    if robot.links.is_empty() {
+        out.push(
+            Diagnostic::error(
+                Code::NoLinks,
+                format!("robot `{}` has no links", robot.name),
+                robot.span,
+            )
+            .with_hint("a robot needs at least one link"),
+        );
+    }
+    let mut seen: HashMap<&str, Span> = HashMap::new();
+    for link in &robot.links {
+        if let Some(first) = seen.insert(&link.name, link.span) {
+            out.push(
+                Diagnostic::error(
+                    Code::DuplicateLink,
+                    format!("link `{}` is defined twice{}", link.name, first_at(first)),
+                    link.span,
+                )
+                .with_hint("rename one of the links"),
+            );
+        }
+    }
+    let mut joints: HashMap<&str, Span> = HashMap::new();
+    for joint in &robot.joints {
+        if let Some(first) = joints.insert(&joint.name, joint.span) {
+            out.push(
+                Diagnostic::error(
+                    Code::DuplicateJoint,
+                    format!("joint `{}` is defined twice{}", joint.name, first_at(first)),
+                    joint.span,
+                )
+                .with_hint("rename one of the joints"),
+            );
+        }
+    }
+    let attached = robot
+        .frames
+        .iter()
+        .map(|f| (&f.name, f.span, "frame"))
+        .chain(robot.cameras.iter().map(|c| (&c.name, c.span, "camera")));
+    for (name, span, what) in attached {
+        if let Some(first) = seen.insert(name, span) {
+            out.push(
+                Diagnostic::error(
+                    Code::DuplicateName,
+                    format!(
+                        "{what} `{name}` reuses a name already taken{}",
+                        first_at(first)
+                    ),
+                    span,
+                )
+                .with_hint("links, frames and cameras share one namespace; pick another name"),
+            );
+        }
+    }
+}
+
+fn first_at(span: Span) -> String {
+    if span.is_known() {
+        format!(" (first at line {})", span.line)
+    } else {
+        String::new()
+    }
+}
+
+fn unknown_link(name: &str, span: Span, role: &str, robot: &Robot) -> Diagnostic {
+    let d = Diagnostic::error(
+        Code::UnknownLink,
+        format!("{role} refers to link `{name}`, which does not exist"),
+        span,
+    );
+    match did_you_mean(name, robot.links.iter().map(|l| l.name.as_str())) {
+        Some(s) => d.with_hint(format!("did you mean `{s}`?")),
+        None => d.with_hint(format!("add <link name=\"{name}\"/> or fix the name")),
+    }
+}
+
+fn check_references(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let links: std::collections::HashSet<&str> =
+        robot.links.iter().map(|l| l.name.as_str()).collect();
+    for joint in &robot.joints {
+        if !links.contains(joint.parent.as_str()) {
+            let role = format!("joint `{}`'s parent", joint.name);
+            out.push(unknown_link(
+                &joint.parent,
+                joint.spans.parent,
+                &role,
+                robot,
+            ));
+        }
+        if !links.contains(joint.child.as_str()) {
+            let role = format!("joint `{}`'s child", joint.name);
+            out.push(unknown_link(&joint.child, joint.spans.child, &role, robot));
+        }
+        if joint.parent == joint.child {
+            out.push(
+                Diagnostic::error(
+                    Code::SelfLoop,
+                    format!(
+                        "joint `{}` connects link `{}` to itself",
+                        joint.name, joint.parent
+                    ),
+                    joint.spans.child,
+                )
+                .with_hint("a joint's child must be a different link from its parent"),
+            );
+        }
+    }
+}
+
+fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let index: HashMap<&str, usize> = robot
+        .links
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (l.name.as_str(), i))
+        .collect();
+    let mut parent: Vec<Option<usize>> = vec![None; robot.links.len()];
+    for (j, joint) in robot.joints.iter().enumerate() {
+        let (Some(&p), Some(&c)) = (
+            index.get(joint.parent.as_str()),
+            index.get(joint.child.as_str()),
+        ) else {
+            continue;
+        };
+        if p == c {
+            continue;
+        }
+        match parent[c] {
+            Some(first) => out.push(
+                Diagnostic::error(
+                    Code::TwoParents,
+                    format!(
+                        "link `{}` is the child of both `{}` and `{}`",
+                        joint.child, robot.joints[first].name, joint.name
+                    ),
+                    joint.spans.child,
+                )
+                .with_hint("a link has one parent joint; closed loops are not supported"),
+            ),
+            None => parent[c] = Some(j),
+        }
+    }
+    let parent_link =
+        |l: usize| parent[l].and_then(|j| index.get(robot.joints[j].parent.as_str()).copied());
+    // Links that never reach a parentless link lie on a cycle (or hang below one).
+    let mut reported = vec![false; robot.links.len()];
+    for start in 0..robot.links.len() {
+        let mut l = start;
+        let mut steps = 0;
+        while let Some(p) = parent_link(l) {
+            l = p;
+            steps += 1;
+            if steps > robot.links.len() {
+                break;
+            }
+        }
+        if steps <= robot.links.len() || reported[start] {
+            continue;
+        }
+        // Walk the cycle once to name it and mark its members.
+        let mut cycle = vec![l];
+        let mut m = parent_link(l).unwrap_or(l);
+        while m != l && cycle.len() <= robot.links.len() {
+            cycle.push(m);
+            m = parent_link(m).unwrap_or(l);
+        }
+        if cycle.iter().any(|&c| reported[c]) {
+            reported[start] = true;
+            continue;
+        }
+        for &c in &cycle {
+            reported[c] = true;
+        }
+        reported[start] = true;
+        let names: Vec<&str> = cycle
+            .iter()
+            .rev()
+            .map(|&c| robot.links[c].name.as_str())
+            .collect();
+        let joint = parent[l].map(|j| &robot.joints[j]);
+        out.push(
+            Diagnostic::error(
+                Code::Cycle,
+                format!(
+                    "the joints form a cycle: {} -> {}",
+                    names.join(" -> "),
+                    names[0]
+                ),
+                joint.map_or(Span::NONE, |j| j.span),
+            )
+            .with_hint("a robot is a tree; remove one joint of the cycle"),
+        );
+    }
+    let roots: Vec<usize> = (0..robot.links.len())
+        .filter(|&l| parent[l].is_none())
+        .collect();
+    if roots.len() > 1 {
+        let names: Vec<&str> = roots
+            .iter()
+            .map(|&r| robot.links[r].name.as_str())
+            .collect();
+        let second = &robot.links[roots[1]];
+        out.push(
+            Diagnostic::error(
+                Code::MultipleRoots,
+                format!(
+                    "the robot has {} root links ({}); link `{}` is not connected to `{}`",
+                    roots.len(),
+                    names.join(", "),
+                    second.name,
+                    names[0]
+                ),
+                second.span,
+            )
+            .with_hint(format!(
+                "add a joint with child `{}`, or remove the link",
+                second.name
+            )),
+        );
+    }
+}
+
+fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
+    for joint in &mut robot.joints {
+        let numbers = joint
+            .origin
+            .rotation
+            .iter()
+            .chain(joint.origin.translation.iter())
+            .chain(joint.axis.iter());
+        let limits = [
+            joint.limits.lower,
+            joint.limits.upper,
+            joint.limits.velocity,
+            joint.limits.effort,
+        ];
+        if numbers
+            .copied()
+            .chain(limits.iter().flatten().copied())
+            .any(|x| !x.is_finite())
+        {
+            out.push(Diagnostic::error(
+                Code::NonFinite,
+                format!("joint `{}` has a NaN or infinite value", joint.name),
+                joint.span,
+            ));
+            continue;
+        }
+        if joint.kind.is_moving() {
+            let norm = joint.axis.norm();
+            if norm < 1e-12 {
+                out.push(
+                    Diagnostic::error(
+                        Code::ZeroAxis,
+                        format!(
+                            "{} joint `{}` has a zero axis",
+                            joint.kind.as_str(),
+                            joint.name
+                        ),
+                        joint.spans.axis,
+                    )
+                    .with_hint("give the direction of motion, e.g. <axis xyz=\"0 0 1\"/>"),
+                );
+            } else {
+                if (norm - 1.0).abs() > AXIS_UNIT_TOLERANCE {
+                    out.push(
+                        Diagnostic::warning(
+                            Code::AxisNotUnit,
+                            format!(
+                                "joint `{}` has an axis of length {norm:.6}; it is normalised",
+                                joint.name
+                            ),
+                            joint.spans.axis,
+                        )
+                        .with_hint("write a unit vector to silence this warning"),
+                    );
+                }
+                joint.axis /= norm;
+            }
+        }
+        check_limits(joint, out);
+    }
+}
+
+fn check_limits(joint: &crate::ir::Joint, out: &mut Vec<Diagnostic>) {
+    let l = &joint.limits;
+    let span = joint.spans.limits;
+    if let (Some(lo), Some(hi)) = (l.lower, l.upper) {
+        if lo > hi && joint.kind != JointKind::Continuous {
+            out.push(
+                Diagnostic::error(
+                    Code::LimitsInverted,
+                    format!(
+                        "joint `{}` has lower limit {lo} above upper limit {hi}",
+                        joint.name
+                    ),
+                    span,
+                )
+                .with_hint("swap lower and upper"),
+            );
+        }
+    }
+    for (what, value) in [("velocity", l.velocity), ("effort", l.effort)] {
+        if value.is_some_and(|v| v < 0.0) {
+            out.push(
+                Diagnostic::error(
+                    Code::BadValue,
+                    format!("joint `{}` has a negative {what} limit", joint.name),
+                    span,
+                )
+                .with_hint(format!("{what} limits are magnitudes; write a value >= 0")),
+            );
+        }
+    }
+}
+
+fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let index: HashMap<&str, usize> = robot
+        .joints
+        .iter()
+        .enumerate()
+        .map(|(i, j)| (j.name.as_str(), i))
+        .collect();
+    for (start, joint) in robot.joints.iter().enumerate() {
+        let Some(mimic) = &joint.mimic else { continue };
+        let span = joint.spans.mimic;
+        if !(mimic.multiplier.is_finite() && mimic.offset.is_finite()) {
+            out.push(Diagnostic::error(
+                Code::NonFinite,
+                format!(
+                    "joint `{}` has a NaN or infinite mimic multiplier or offset",
+                    joint.name
+                ),
+                span,
+            ));
+        }
+        if joint.kind == JointKind::Fixed {
+            out.push(
+                Diagnostic::error(
+                    Code::BadValue,
+                    format!("fixed joint `{}` cannot mimic another joint", joint.name),
+                    span,
+                )
+                .with_hint("remove <mimic>, or give the joint a moving type"),
+            );
+            continue;
+        }
+        let Some(&leader) = index.get(mimic.joint.as_str()) else {
+            let d = Diagnostic::error(
+                Code::UnknownJoint,
+                format!(
+                    "joint `{}` mimics joint `{}`, which does not exist",
+                    joint.name, mimic.joint
+                ),
+                span,
+            );
+            let hint = did_you_mean(&mimic.joint, robot.joints.iter().map(|j| j.name.as_str()))
+                .map_or_else(
+                    || "name an existing joint".to_string(),
+                    |s| format!("did you mean `{s}`?"),
+                );
+            out.push(d.with_hint(hint));
+            continue;
+        };
+        if robot.joints[leader].kind == JointKind::Fixed {
+            out.push(
+                Diagnostic::error(
+                    Code::MimicFixed,
+                    format!(
+                        "joint `{}` mimics fixed joint `{}`",
+                        joint.name, mimic.joint
+                    ),
+                    span,
+                )
+                .with_hint("a mimic joint must follow a moving joint"),
+            );
+            continue;
+        }
+        // Follow the mimic references; report a cycle once, at its first joint in file order.
+        let mut seen = vec![start];
+        let mut current = leader;
+        while let Some(next) = robot.joints[current].mimic.as_ref() {
+            if seen.contains(&current) {
+                break;
+            }
+            seen.push(current);
+            match index.get(next.joint.as_str()) {
+                Some(&n) => current = n,
+                None => break,
+            }
+        }
+        if current == start && seen.iter().all(|&j| j >= start) {
+            let names: Vec<&str> = seen
+                .iter()
+                .map(|&j| robot.joints[j].name.as_str())
+                .collect();
+            out.push(
+                Diagnostic::error(
+                    Code::MimicCycle,
+                    format!(
+                        "mimic joints follow each other in a cycle: {} -> {}",
+                        names.join(" -> "),
+                        names[0]
+                    ),
+                    span,
+                )
+                .with_hint("one joint of the cycle must be independent; remove its <mimic>"),
+            );
+        }
+    }
+}
+
+fn check_attachments(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let links: std::collections::HashSet<&str> =
+        robot.links.iter().map(|l| l.name.as_str()).collect();
+    for frame in &robot.frames {
+        if !links.contains(frame.link.as_str()) {
+            out.push(unknown_link(
+                &frame.link,
+                frame.span,
+                &format!("frame `{}`", frame.name),
+                robot,
+            ));
+        }
+        if frame
+            .origin
+            .rotation
+            .iter()
+            .chain(frame.origin.translation.iter())
+            .any(|x| !x.is_finite())
+        {
+            out.push(Diagnostic::error(
+                Code::NonFinite,
+                format!("frame `{}` has a NaN or infinite value", frame.name),
+                frame.span,
+            ));
+        }
+    }
+    for camera in &robot.cameras {
+        if !links.contains(camera.link.as_str()) {
+            out.push(unknown_link(
+                &camera.link,
+                camera.span,
+                &format!("camera `{}`", camera.name),
+                robot,
+            ));
+        }
+        for (what, value) in [
+            ("focal length", camera.focal_length),
+            ("image width", camera.width),
+            ("image height", camera.height),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                out.push(
+                    Diagnostic::error(
+                        Code::BadCamera,
+                        format!("camera `{}` has {what} {value}", camera.name),
+                        camera.span,
+                    )
+                    .with_hint(format!("the {what} must be a positive number of pixels")),
+                );
+            }
+        }
+    }
+}
+
+fn check_default_chain(model: &Model, out: &mut Vec<Diagnostic>) {
+    let Some(spec) = &model.robot().default_chain else {
+        return;
+    };
+    if let Err(e) = model.chain(&spec.base, &spec.tip) {
+        out.push(
+            Diagnostic::error(
+                Code::BadChain,
+                format!("the default chain is invalid: {e}"),
+                spec.span,
+            )
+            .with_hint("name a link or frame of this robot for both `base` and `tip`"),
+        );
+    }
+}
