@@ -791,8 +791,8 @@ fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error) -> Diagnos
     let span = error
         .location()
         .map_or(Span::NONE, |l| location_span(source, &l));
-    let message = first_line(&error.without_snippet().to_string());
-    let (code, hint) = classify(&message);
+    let raw = first_line(&error.without_snippet().to_string());
+    let (code, message, hint) = classify(&raw);
     let d = Diagnostic::error(code, message, span);
     match hint {
         Some(h) => d.with_hint(h),
@@ -809,31 +809,77 @@ fn first_line(text: &str) -> String {
     }
 }
 
-/// Picks a code (and a hint) for a serde error message.
-fn classify(message: &str) -> (Code, Option<String>) {
-    if message.contains("unknown field") {
-        let names = backticked(message);
-        let hint = names.split_first().and_then(|(unknown, expected)| {
-            did_you_mean(unknown, expected.iter().copied())
-                .map(|s| format!("did you mean `{s}`?"))
-                .or_else(|| {
-                    (!expected.is_empty())
-                        .then(|| format!("expected one of: {}", expected.join(", ")))
-                })
-        });
-        (Code::UnknownKey, hint)
-    } else if message.contains("missing field") {
-        (Code::MissingAttribute, None)
-    } else if message.contains("invalid type")
-        || message.contains("invalid value")
-        || message.contains("expected")
-    {
-        (Code::WrongType, None)
-    } else if message.contains("invalid length") {
-        (Code::WrongCount, None)
-    } else {
-        (Code::Syntax, None)
+/// Picks a code, a user-facing message and a hint for a serde error message.
+fn classify(raw: &str) -> (Code, String, Option<String>) {
+    let names = backticked(raw);
+    if raw.starts_with("unknown field") {
+        let (unknown, expected) = names.split_first().map_or(("", &[][..]), |(u, e)| (*u, e));
+        let hint = did_you_mean(unknown, expected.iter().copied())
+            .map(|s| format!("did you mean `{s}`?"))
+            .or_else(|| {
+                (!expected.is_empty())
+                    .then(|| format!("keys allowed here: {}", expected.join(", ")))
+            });
+        return (Code::UnknownKey, format!("unknown key `{unknown}`"), hint);
     }
+    if raw.starts_with("missing field") {
+        let key = names.first().copied().unwrap_or("?");
+        return (
+            Code::MissingAttribute,
+            format!("missing key `{key}`"),
+            Some(format!("add `{key}: ...`")),
+        );
+    }
+    if raw.contains("unknown identifier")
+        || raw.contains("invalid float")
+        || raw.contains("expected number")
+    {
+        let hint = "write a number, or an expression such as `pi/2` or `-0.5*pi`";
+        return (
+            Code::BadNumber,
+            "this is not a number".into(),
+            Some(hint.into()),
+        );
+    }
+    if raw.starts_with("multiple YAML documents") {
+        return (
+            Code::Syntax,
+            "the file holds more than one YAML document".into(),
+            Some("keep one robot per file".into()),
+        );
+    }
+    if raw.starts_with("invalid length") {
+        return (Code::WrongCount, raw.to_string(), None);
+    }
+    let wanted = [
+        (
+            "expected sequence start",
+            "expected a list here",
+            "write `[a, b, c]` or one `- item` per line",
+        ),
+        (
+            "expected string scalar",
+            "expected a string here",
+            "write a plain name",
+        ),
+        (
+            "expected mapping start",
+            "expected a mapping here",
+            "write `key: value` pairs",
+        ),
+    ];
+    for (pattern, message, hint) in wanted {
+        if raw.contains(pattern) {
+            return (Code::WrongType, message.into(), Some(hint.into()));
+        }
+    }
+    if raw.starts_with("invalid type")
+        || raw.starts_with("invalid value")
+        || raw.starts_with("expected")
+    {
+        return (Code::WrongType, raw.to_string(), None);
+    }
+    (Code::Syntax, raw.to_string(), None)
 }
 
 fn backticked(message: &str) -> Vec<&str> {

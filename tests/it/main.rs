@@ -1,0 +1,1 @@
+//! kinc's integration tests, compiled as one test binary.
