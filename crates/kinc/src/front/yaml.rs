@@ -108,11 +108,11 @@ pub struct UnitsEntry {
 pub struct OriginEntry {
     /// Translation `[x, y, z]` (length unit).
     #[serde(default)]
-    #[schemars(with = "Option<[f64; 3]>")]
+    #[schemars(with = "Option<Vector3Schema>")]
     pub xyz: Option<Spanned<Vec<f64>>>,
     /// Rotation `[roll, pitch, yaw]` (angle unit).
     #[serde(default)]
-    #[schemars(with = "Option<[f64; 3]>")]
+    #[schemars(with = "Option<Vector3Schema>")]
     pub rpy: Option<Spanned<Vec<f64>>>,
 }
 
@@ -122,19 +122,19 @@ pub struct OriginEntry {
 pub struct LimitsEntry {
     /// Lowest position (angle or length unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub lower: Option<Num>,
     /// Highest position (angle or length unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub upper: Option<Num>,
     /// Largest speed (unit per second).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub velocity: Option<Num>,
     /// Largest torque (N·m) or force (N).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub effort: Option<Num>,
 }
 
@@ -147,11 +147,11 @@ pub struct MimicEntry {
     pub joint: Name,
     /// Gain (default 1).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub multiplier: Option<Num>,
     /// Offset (default 0; angle or length unit of this joint).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub offset: Option<Num>,
 }
 
@@ -177,7 +177,7 @@ pub struct JointEntry {
     pub origin: Option<OriginEntry>,
     /// Axis of motion in the joint frame (default `[0, 0, 1]`; the plane normal for `planar`).
     #[serde(default)]
-    #[schemars(with = "Option<[f64; 3]>")]
+    #[schemars(with = "Option<Vector3Schema>")]
     pub axis: Option<Spanned<Vec<f64>>>,
     /// Limits; `lower` and `upper` are required for revolute and prismatic joints.
     #[serde(default)]
@@ -236,19 +236,19 @@ pub struct DhRowEntry {
     pub kind: Option<Name>,
     /// θ (angle unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub theta: Option<Num>,
     /// d (length unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub d: Option<Num>,
     /// a (length unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub a: Option<Num>,
     /// α (angle unit).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub alpha: Option<Num>,
     /// Limits; `lower` and `upper` are required for revolute and prismatic rows.
     #[serde(default)]
@@ -297,14 +297,14 @@ pub struct CameraEntry {
     #[serde(default)]
     pub origin: Option<OriginEntry>,
     /// Focal length in pixels.
-    #[schemars(with = "f64")]
+    #[schemars(with = "NumberSchema")]
     pub focal_length: Num,
     /// Image width in pixels.
-    #[schemars(with = "f64")]
+    #[schemars(with = "NumberSchema")]
     pub width: Num,
     /// Image height in pixels (default 1: a one-dimensional image).
     #[serde(default)]
-    #[schemars(with = "Option<f64>")]
+    #[schemars(with = "Option<NumberSchema>")]
     pub height: Option<Num>,
 }
 
@@ -318,6 +318,41 @@ pub struct ChainEntry {
     /// The link or frame at its end.
     #[schemars(with = "String")]
     pub tip: Name,
+}
+
+/// Schema of a number field: a number, or an expression such as `pi/2` (schema only).
+struct NumberSchema;
+
+impl JsonSchema for NumberSchema {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Number".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "A number, or an arithmetic expression such as `pi/2`, `-pi/4` or `2*pi`.",
+            "anyOf": [{"type": "number"}, {"type": "string"}]
+        })
+    }
+}
+
+/// Schema of a three-component vector (schema only).
+struct Vector3Schema;
+
+impl JsonSchema for Vector3Schema {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Vector3".into()
+    }
+
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let number = generator.subschema_for::<NumberSchema>();
+        schemars::json_schema!({
+            "type": "array",
+            "items": number,
+            "minItems": 3,
+            "maxItems": 3
+        })
+    }
 }
 
 /// The JSON Schema (draft-07) of the format, as checked in at `schemas/kinc-robot.schema.json`.
