@@ -27,11 +27,14 @@
 //! assert!((pose.translation.y - 1.0).abs() < 1e-15);
 //! ```
 
+pub mod back;
 pub mod chain;
 pub mod diag;
 pub mod eval;
+pub mod expr;
 pub mod front;
 pub mod geom;
 pub mod ir;
 pub mod model;
+pub mod symbolic;
 pub mod valid;

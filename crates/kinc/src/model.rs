@@ -229,6 +229,26 @@ impl Model {
         }
     }
 
+    /// The chains worth compiling and listing: the default chain (if declared), then the chain
+    /// from the root to each leaf, without repeats.
+    pub fn principal_chains(&self) -> Vec<Chain> {
+        let mut chains: Vec<Chain> = Vec::new();
+        if let Some(Ok(chain)) = self.default_chain() {
+            chains.push(chain);
+        }
+        for leaf in self.leaves() {
+            if let Ok(chain) = self.chain(&self.root().name, &leaf.name) {
+                if !chains
+                    .iter()
+                    .any(|c| c.base == chain.base && c.tip == chain.tip)
+                {
+                    chains.push(chain);
+                }
+            }
+        }
+        chains
+    }
+
     /// The chain between two links or frames, for any two in the tree: it climbs from `base`
     /// to the nearest common ancestor and descends to `tip`.
     pub fn chain(&self, base: &str, tip: &str) -> Result<Chain, ChainError> {

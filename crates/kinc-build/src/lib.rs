@@ -1,0 +1,301 @@
+//! # kinc-build
+//!
+//! Compiles robot files (URDF or kinc YAML) into specialised Rust kinematics from a build
+//! script, in the style of `prost-build`. Each robot file becomes `$OUT_DIR/<file stem>.rs`,
+//! holding one type per chain; include it with `kinc_runtime::include_kinematics!`.
+//!
+//! ```no_run
+//! // build.rs
+//! fn main() -> Result<(), Box<dyn std::error::Error>> {
+//!     kinc_build::Config::new()
+//!         .robot("robots/ur5e.yaml")
+//!         .chain("robots/roger.yaml", "base", "left_hand", "RogerLeftArm")
+//!         .compile()?;
+//!     Ok(())
+//! }
+//! ```
+//!
+//! A robot file with an error fails the build with the same located diagnostic that
+//! `kinc validate` prints. Every input gets a `cargo:rerun-if-changed` line.
+//!
+//! # Example
+//!
+//! ```
+//! let dir = std::env::temp_dir().join("kinc-build-doc");
+//! std::fs::create_dir_all(&dir).unwrap();
+//! let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml");
+//! let written = kinc_build::Config::new().robot(robot).out_dir(&dir).quiet().compile().unwrap();
+//! let code = std::fs::read_to_string(&written[0]).unwrap();
+//! assert!(code.contains("pub struct Planar2r;"));
+//! ```
+
+use kinc::back::NamedChain;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// Which chains of a robot file to compile.
+#[derive(Debug, Clone)]
+enum Chains {
+    /// The default chain and the root-to-leaf chains, with derived type names.
+    Principal,
+    /// Named chains: `(base, tip, type name)`.
+    Named(Vec<(String, String, String)>),
+}
+
+#[derive(Debug, Clone)]
+struct RobotEntry {
+    path: PathBuf,
+    chains: Chains,
+}
+
+/// A build configuration: which robot files and chains to compile, and where to.
+#[derive(Debug, Clone, Default)]
+pub struct Config {
+    robots: Vec<RobotEntry>,
+    out_dir: Option<PathBuf>,
+    quiet: bool,
+}
+
+impl Config {
+    /// An empty configuration writing to `$OUT_DIR`.
+    pub fn new() -> Self {
+        Config::default()
+    }
+
+    /// Compiles a robot file's default chain (type named after the robot, e.g. `Ur5e`) and the
+    /// chains from its root to each leaf (e.g. `RogerLeftHand`).
+    pub fn robot(&mut self, path: impl AsRef<Path>) -> &mut Self {
+        self.entry(path.as_ref()).chains = Chains::Principal;
+        self
+    }
+
+    /// Compiles one chain of a robot file, from `base` to `tip`, as type `type_name`. Several
+    /// chains of one file end up in the same generated module.
+    pub fn chain(
+        &mut self,
+        path: impl AsRef<Path>,
+        base: &str,
+        tip: &str,
+        type_name: &str,
+    ) -> &mut Self {
+        let entry = self.entry(path.as_ref());
+        let request = (base.to_string(), tip.to_string(), type_name.to_string());
+        match &mut entry.chains {
+            Chains::Named(list) => list.push(request),
+            Chains::Principal => entry.chains = Chains::Named(vec![request]),
+        }
+        self
+    }
+
+    /// Writes the generated files to `dir` instead of `$OUT_DIR`.
+    pub fn out_dir(&mut self, dir: impl AsRef<Path>) -> &mut Self {
+        self.out_dir = Some(dir.as_ref().to_path_buf());
+        self
+    }
+
+    /// Prints no `cargo:` lines (for use outside build scripts).
+    pub fn quiet(&mut self) -> &mut Self {
+        self.quiet = true;
+        self
+    }
+
+    fn entry(&mut self, path: &Path) -> &mut RobotEntry {
+        let index = match self.robots.iter().position(|r| r.path == path) {
+            Some(i) => i,
+            None => {
+                self.robots.push(RobotEntry {
+                    path: path.to_path_buf(),
+                    chains: Chains::Principal,
+                });
+                self.robots.len() - 1
+            }
+        };
+        &mut self.robots[index]
+    }
+
+    /// Generates every configured robot; returns the paths written.
+    pub fn compile(&self) -> Result<Vec<PathBuf>, Error> {
+        let out_dir = match &self.out_dir {
+            Some(dir) => dir.clone(),
+            None => std::env::var_os("OUT_DIR")
+                .map(PathBuf::from)
+                .ok_or(Error::NoOutDir)?,
+        };
+        let mut written = Vec::new();
+        for entry in &self.robots {
+            if !self.quiet {
+                println!("cargo:rerun-if-changed={}", entry.path.display());
+            }
+            let code = self.generate(entry)?;
+            let stem = entry
+                .path
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .unwrap_or("robot");
+            let target = out_dir.join(format!("{stem}.rs"));
+            // Leave an unchanged file alone so dependants are not rebuilt.
+            if std::fs::read_to_string(&target).ok().as_deref() != Some(code.as_str()) {
+                std::fs::write(&target, &code).map_err(|source| Error::Io {
+                    path: target.clone(),
+                    source,
+                })?;
+            }
+            written.push(target);
+        }
+        Ok(written)
+    }
+
+    /// The generated source for one robot entry.
+    fn generate(&self, entry: &RobotEntry) -> Result<String, Error> {
+        let shown = entry.path.display().to_string();
+        let loaded = kinc::front::load(&entry.path);
+        if !self.quiet {
+            for d in loaded.diagnostics.iter().filter(|d| !d.is_error()) {
+                println!("cargo:warning={shown}: {d}");
+            }
+        }
+        let model = match loaded.model {
+            Some(model) if !loaded.diagnostics.iter().any(|d| d.is_error()) => model,
+            _ => {
+                return Err(Error::Robot {
+                    path: entry.path.clone(),
+                    diagnostics: loaded.render(false),
+                });
+            }
+        };
+        let chains = match &entry.chains {
+            Chains::Principal => kinc::back::named_chains(&model),
+            Chains::Named(list) => list
+                .iter()
+                .map(|(base, tip, type_name)| {
+                    let chain = model.chain(base, tip).map_err(|e| Error::Chain {
+                        path: entry.path.clone(),
+                        message: e.to_string(),
+                    })?;
+                    Ok(NamedChain {
+                        chain,
+                        type_name: type_name.clone(),
+                    })
+                })
+                .collect::<Result<_, Error>>()?,
+        };
+        Ok(kinc::back::rust::generate(
+            &model,
+            &shown.replace('\\', "/"),
+            &chains,
+        ))
+    }
+}
+
+/// Why a build failed. `Debug` prints the same text as `Display`, so a build script that
+/// returns the error shows the located diagnostics.
+#[non_exhaustive]
+pub enum Error {
+    /// A robot file has errors; `diagnostics` is their rendered text.
+    Robot {
+        /// The robot file.
+        path: PathBuf,
+        /// The diagnostics, rendered as `kinc validate` prints them.
+        diagnostics: String,
+    },
+    /// A requested chain does not exist.
+    Chain {
+        /// The robot file.
+        path: PathBuf,
+        /// What is wrong with the chain.
+        message: String,
+    },
+    /// Neither `out_dir` nor `$OUT_DIR` is set.
+    NoOutDir,
+    /// A generated file could not be written.
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Robot { path, diagnostics } => {
+                write!(
+                    f,
+                    "robot file `{}` has errors:\n\n{diagnostics}",
+                    path.display()
+                )
+            }
+            Error::Chain { path, message } => write!(f, "{}: {message}", path.display()),
+            Error::NoOutDir => write!(
+                f,
+                "OUT_DIR is not set; call Config::out_dir outside build scripts"
+            ),
+            Error::Io { path, source } => write!(f, "cannot write `{}`: {source}", path.display()),
+        }
+    }
+}
+
+impl fmt::Debug for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+impl std::error::Error for Error {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Error::Io { source, .. } => Some(source),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bad_robot_fails_with_located_diagnostics() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let robot = dir.path().join("bad.yaml");
+        std::fs::write(
+            &robot,
+            "name: bad\nlinks: [a]\njoints:\n  - {name: j, type: fixed, parent: a, child: b}\n",
+        )
+        .expect("write");
+        let err = Config::new()
+            .robot(&robot)
+            .out_dir(dir.path())
+            .quiet()
+            .compile()
+            .unwrap_err();
+        let text = format!("{err:?}");
+        assert!(text.contains("error[unknown-link]"), "{text}");
+        assert!(text.contains("bad.yaml:4:"), "{text}");
+    }
+
+    #[test]
+    fn named_chains_and_unknown_chain() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml");
+        let written = Config::new()
+            .chain(robot, "base", "link2", "Elbow")
+            .out_dir(dir.path())
+            .quiet()
+            .compile()
+            .expect("compiles");
+        let code = std::fs::read_to_string(&written[0]).expect("read");
+        assert!(code.contains("pub struct Elbow;") && !code.contains("pub struct Planar2r;"));
+        let err = Config::new()
+            .chain(robot, "base", "nowhere", "X")
+            .out_dir(dir.path())
+            .quiet()
+            .compile()
+            .unwrap_err();
+        assert!(
+            err.to_string().contains("no link or frame named `nowhere`"),
+            "{err}"
+        );
+    }
+}
