@@ -1,1 +1,2 @@
 //! kinc's integration tests, compiled as one test binary.
+mod robots;
