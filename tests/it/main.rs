@@ -1,2 +1,4 @@
 //! kinc's integration tests, compiled as one test binary.
+mod generated;
 mod robots;
+mod snapshots;

@@ -215,6 +215,11 @@ impl Dag {
                 let sum = self.add(x, b);
                 self.neg(sum)
             }
+            // One orientation per pair, so `b - a` is found as `-(a - b)`.
+            _ if a > b => {
+                let difference = self.intern(Node::Sub(b, a));
+                self.neg(difference)
+            }
             _ => self.intern(Node::Sub(a, b)),
         }
     }
@@ -270,7 +275,6 @@ impl Dag {
         }
         match self.node(a) {
             Node::Neg(x) => x,
-            Node::Sub(x, y) => self.intern(Node::Sub(y, x)),
             _ => self.intern(Node::Neg(a)),
         }
     }

@@ -1,0 +1,126 @@
+//! Generated FK, link frames and Jacobians against the numeric evaluator, for every chain of
+//! every shipped robot.
+
+use kinc::geom::Frame;
+use kinc_runtime::Kinematics;
+use kinc_tests::{ChainVisitor, random_configuration, rng, workspace_root};
+
+/// Random configurations per chain.
+const CONFIGURATIONS: usize = 1000;
+/// Largest allowed difference between generated code and the evaluator (m, dimensionless).
+const TOLERANCE: f64 = 1e-12;
+
+fn max_matrix_difference(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> f64 {
+    a.iter()
+        .flatten()
+        .zip(b.iter().flatten())
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+#[derive(Default)]
+struct NumericCheck {
+    chains: usize,
+    failures: Vec<String>,
+}
+
+impl NumericCheck {
+    fn fail(&mut self, what: String) {
+        if self.failures.len() < 20 {
+            self.failures.push(what);
+        }
+    }
+}
+
+impl ChainVisitor for NumericCheck {
+    fn visit<K: Kinematics<N>, const N: usize>(&mut self, robot_file: &str) {
+        self.chains += 1;
+        let model = kinc::front::load(workspace_root().join(robot_file))
+            .model
+            .expect("valid robot");
+        let chain = model.chain(K::BASE, K::TIP).expect("chain exists");
+        let label = format!("{robot_file} {}:{}", K::BASE, K::TIP);
+        let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
+        assert_eq!(K::JOINT_NAMES.as_slice(), names.as_slice(), "{label}");
+        let mut random = rng(robot_file.len() as u64 * 7919 + K::TIP.len() as u64);
+        let mut batch_in = Vec::new();
+        for step in 0..CONFIGURATIONS {
+            let q: [f64; N] = match random_configuration(&chain, &mut random).try_into() {
+                Ok(q) => q,
+                Err(_) => panic!("{label}: wrong number of variables"),
+            };
+            let expected = kinc::eval::fk(&chain, &q).to_matrix();
+            let got = K::fk_matrix(&q);
+            let d = max_matrix_difference(&expected, &got);
+            if d > TOLERANCE {
+                self.fail(format!("{label}: fk differs by {d:e} at {q:?}"));
+            }
+            let iso = Frame::from_isometry(&K::fk(&q)).to_matrix();
+            if max_matrix_difference(&iso, &got) > TOLERANCE {
+                self.fail(format!(
+                    "{label}: fk isometry differs from fk_matrix at {q:?}"
+                ));
+            }
+            let frames = kinc::eval::link_frames(&chain, &q);
+            let generated = K::link_frames(&q);
+            if frames.len() != generated.as_ref().len() {
+                self.fail(format!(
+                    "{label}: {} link frames, expected {}",
+                    generated.as_ref().len(),
+                    frames.len()
+                ));
+            }
+            for (e, g) in frames.iter().zip(generated.as_ref()) {
+                let d = max_matrix_difference(&e.to_matrix(), g);
+                if d > TOLERANCE {
+                    self.fail(format!("{label}: link frame differs by {d:e} at {q:?}"));
+                }
+            }
+            let j = K::jacobian(&q);
+            let je = kinc::eval::jacobian(&chain, &q);
+            let d = (0..6)
+                .flat_map(|r| (0..N).map(move |c| (r, c)))
+                .map(|(r, c)| (j[(r, c)] - je[(r, c)]).abs())
+                .fold(0.0, f64::max);
+            if d > TOLERANCE {
+                self.fail(format!(
+                    "{label}: jacobian differs from the evaluator by {d:e} at {q:?}"
+                ));
+            }
+            if step % 10 == 0 {
+                let jd = kinc::eval::jacobian_by_differences(&chain, &q, 1e-6);
+                let d = (0..6)
+                    .flat_map(|r| (0..N).map(move |c| (r, c)))
+                    .map(|(r, c)| (j[(r, c)] - jd[(r, c)]).abs())
+                    .fold(0.0, f64::max);
+                if d > 1e-7 {
+                    self.fail(format!(
+                        "{label}: jacobian differs from finite differences by {d:e} at {q:?}"
+                    ));
+                }
+            }
+            if step < 37 {
+                batch_in.push(q);
+            }
+        }
+        let mut batch_out = vec![[[0.0; 4]; 4]; batch_in.len()];
+        K::fk_batch(&batch_in, &mut batch_out);
+        for (q, pose) in batch_in.iter().zip(&batch_out) {
+            if *pose != K::fk_matrix(q) {
+                self.fail(format!("{label}: fk_batch differs from fk_matrix at {q:?}"));
+            }
+        }
+    }
+}
+
+#[test]
+fn generated_kinematics_equal_the_evaluator() {
+    let mut check = NumericCheck::default();
+    kinc_tests::robots::visit_all(&mut check);
+    assert!(
+        check.chains >= 30,
+        "only {} chains were generated",
+        check.chains
+    );
+    assert!(check.failures.is_empty(), "{}", check.failures.join("\n"));
+}
