@@ -2,3 +2,4 @@
 mod generated;
 mod robots;
 mod snapshots;
+mod urdf_real;
