@@ -881,11 +881,21 @@ fn dh_rows_carry_the_published_limits() {
 // Published reference poses
 // ---------------------------------------------------------------------------------------------
 
+/// A published pose: file, chain base, chain tip, q, tool position (m), source.
+type ReferencePose = (
+    &'static str,
+    &'static str,
+    &'static str,
+    Vec<f64>,
+    [f64; 3],
+    &'static str,
+);
+
 #[test]
 fn published_reference_poses() {
     let deg = PI / 180.0;
     // (file, chain base, chain tip, q, tool position, tolerance, source)
-    let cases: Vec<(&str, &str, &str, Vec<f64>, [f64; 3], &str)> = vec![
+    let cases: Vec<ReferencePose> = vec![
         // Corke, "Robotics, Vision and Control" / RTB mdl_puma560: p560.fkine(qz) = transl(0.4521,
         // -0.1500, 0.4318); a2 + a3 = 0.4521, -d3 = -0.15005, d4 = 0.4318.
         (
