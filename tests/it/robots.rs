@@ -1099,7 +1099,6 @@ fn compare_with_reference_urdf(
 }
 
 #[test]
-#[ignore = "the URDF front-end is not written yet (front/urdf.rs is a placeholder)"]
 fn irb2400_matches_the_ros_industrial_urdf() {
     // robot-parameters.md (a2): "OK" = position and orientation identical to 1e-9.
     compare_with_reference_urdf(
@@ -1112,7 +1111,6 @@ fn irb2400_matches_the_ros_industrial_urdf() {
 }
 
 #[test]
-#[ignore = "the URDF front-end is not written yet (front/urdf.rs is a placeholder)"]
 fn kr16_matches_the_ros_industrial_urdf() {
     compare_with_reference_urdf(
         "kr16.yaml",
@@ -1124,7 +1122,6 @@ fn kr16_matches_the_ros_industrial_urdf() {
 }
 
 #[test]
-#[ignore = "the URDF front-end is not written yet (front/urdf.rs is a placeholder)"]
 fn panda_matches_the_example_robot_data_urdf() {
     // robot-parameters.md: the MDH table equals panda.urdf to 1e-15 (link0 -> link8); we allow
     // 1e-12 for the summation order, and check the hand TCP too.
@@ -1141,7 +1138,6 @@ fn panda_matches_the_example_robot_data_urdf() {
 }
 
 #[test]
-#[ignore = "the URDF front-end is not written yet (front/urdf.rs is a placeholder)"]
 fn gen3_matches_the_kortex_urdf() {
     // robot-parameters.md pitfall 7: the guide's DH and the URDF agree to <= 0.7 mm.
     compare_with_reference_urdf(
