@@ -217,8 +217,10 @@ mod tests {
             let (s2, c2) = (k as f64 * FRAC_PI_2).sin_cos();
             assert!((s - s2).abs() < 1e-12 && (c - c2).abs() < 1e-12);
         }
-        let (s, c) = sin_cos(1.5708);
-        assert!((s - 1.5708f64.sin()).abs() == 0.0 && c != 0.0);
+        // π/2 rounded to four decimals (as in many URDFs) is not a right angle.
+        let rounded = FRAC_PI_2 + 3.7e-6;
+        let (s, c) = sin_cos(rounded);
+        assert!(s == rounded.sin() && c != 0.0);
     }
 
     #[test]
