@@ -4,8 +4,9 @@
 # Source: Universal Robots, "DH Parameters for calculations of kinematics and dynamics"
 # (universal-robots.com support article), as tabulated in robot-parameters.md section (a); the
 # same numbers are in ros-industrial/universal_robot ur_description/config/ur16e/default_kinematics.yaml.
-# Limits: ur_description config/ur16e/joint_limits.yaml (+-360 deg on every joint; the hardware elbow
-# range; ROS-I halves it for planning), speeds in deg/s and efforts in N m from the same file.
+# Limits: +-360 deg on every joint, the hardware range (ur_description's
+# config/ur16e/joint_limits.yaml narrows the elbow to +-180 deg for planning); speeds (deg/s) and
+# efforts (N m) from that joint_limits.yaml.
 #
 # Frames: DH frame 0 is UR's base frame (the controller's `base`, in ur_description the link
 # `base_link_inertia`), which is ROS `base_link` turned by pi about z. Our root is `base_link`; the
