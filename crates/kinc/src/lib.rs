@@ -29,6 +29,7 @@
 
 pub mod back;
 pub mod chain;
+pub mod conditioning;
 pub mod diag;
 pub mod eval;
 pub mod expr;
@@ -36,5 +37,6 @@ pub mod front;
 pub mod geom;
 pub mod ir;
 pub mod model;
+pub mod redundancy;
 pub mod symbolic;
 pub mod valid;

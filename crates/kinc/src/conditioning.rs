@@ -1,0 +1,665 @@
+//! Kinematic conditioning (seed chapter, Section 4.7): how well a mechanism turns joint
+//! velocities into Cartesian velocities and joint torques into endpoint forces.
+//!
+//! Everything here works on a Jacobian given as a [`DMatrix`], so it serves the evaluator's
+//! [`crate::eval::jacobian`] and generated `SMatrix<f64, 6, N>` Jacobians alike (convert with
+//! `DMatrix::from_column_slice(6, N, j.as_slice())`). A [`Task`] picks the rows that matter: the
+//! full pose, the tip position, or the `x`, `y` rows of a planar mechanism.
+//!
+//! For the task Jacobian `J` (m×n), [`Conditioning`] gives the eigenvalues and eigenvectors of
+//! `JJᵀ`, the manipulability (`|det J|` when square, `√det(JJᵀ)` otherwise), the condition
+//! number, the velocity ellipsoid (axes along the eigenvectors, lengths `√λᵢ`, Equation 4.20),
+//! the force ellipsoid (same axes, lengths `1/√λᵢ`, Equation 4.22), joint torques for an
+//! endpoint force (`τ = Jᵀf`, Equation 4.21) and encoder resolution projected to Cartesian
+//! space.
+//!
+//! # Example
+//!
+//! The planar 2R arm of exercise 5 at `θ = (π/4, π/2)`: `JJᵀ` has eigenvalues `(3 ± √5)/2`.
+//!
+//! ```
+//! use kinc::conditioning::{Conditioning, Task};
+//! let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+//! let model = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap();
+//! let chain = model.main_chain().unwrap();
+//! assert_eq!(Task::default_for(&chain), Task::Planar);
+//! let q = [std::f64::consts::FRAC_PI_4, std::f64::consts::FRAC_PI_2];
+//! let c = Conditioning::at(&chain, &q, Task::Planar).unwrap();
+//! assert!((c.eigenvalues[0] - (3.0 + 5f64.sqrt()) / 2.0).abs() < 1e-12);
+//! assert!((c.eigenvalues[1] - (3.0 - 5f64.sqrt()) / 2.0).abs() < 1e-12);
+//! assert!((c.manipulability() - 1.0).abs() < 1e-12); // l1 l2 sin θ2
+//! ```
+
+use crate::chain::{Chain, MotionKind};
+use crate::eval;
+use crate::geom::Frame;
+use nalgebra::{DMatrix, DVector, Vector3};
+use std::fmt;
+use std::str::FromStr;
+
+/// Which rows of the 6×n geometric Jacobian a task constrains.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Task {
+    /// Position and orientation of the tip: all six rows (`x, y, z, ωx, ωy, ωz`).
+    Pose,
+    /// Position of the tip: the three linear rows (`x, y, z`).
+    Position,
+    /// Position of the tip in the base `x`-`y` plane: rows `x, y` (the seed's planar arms).
+    Planar,
+}
+
+/// Names of the six rows of the geometric Jacobian.
+pub const ROW_NAMES: [&str; 6] = ["x", "y", "z", "wx", "wy", "wz"];
+
+impl Task {
+    /// All tasks, in the order the command line lists them.
+    pub const ALL: [Task; 3] = [Task::Pose, Task::Position, Task::Planar];
+
+    /// The rows of the 6×n geometric Jacobian the task keeps.
+    ///
+    /// ```
+    /// use kinc::conditioning::Task;
+    /// assert_eq!(Task::Planar.rows(), &[0, 1]);
+    /// assert_eq!(Task::Pose.rows().len(), 6);
+    /// ```
+    pub fn rows(self) -> &'static [usize] {
+        match self {
+            Task::Pose => &[0, 1, 2, 3, 4, 5],
+            Task::Position => &[0, 1, 2],
+            Task::Planar => &[0, 1],
+        }
+    }
+
+    /// Names of the task's rows (`x`, `y`, `z`, `wx`, `wy`, `wz`).
+    ///
+    /// ```
+    /// assert_eq!(kinc::conditioning::Task::Position.row_names(), ["x", "y", "z"]);
+    /// ```
+    pub fn row_names(self) -> Vec<&'static str> {
+        self.rows().iter().map(|&r| ROW_NAMES[r]).collect()
+    }
+
+    /// The name used on the command line: `pose`, `position` or `planar`.
+    ///
+    /// ```
+    /// assert_eq!(kinc::conditioning::Task::Planar.as_str(), "planar");
+    /// ```
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Task::Pose => "pose",
+            Task::Position => "position",
+            Task::Planar => "planar",
+        }
+    }
+
+    /// The task's rows of a 6×n geometric Jacobian.
+    ///
+    /// ```
+    /// use kinc::conditioning::Task;
+    /// let j = nalgebra::DMatrix::from_fn(6, 2, |r, c| (10 * r + c) as f64);
+    /// let planar = Task::Planar.select(&j).unwrap();
+    /// assert_eq!(planar.shape(), (2, 2));
+    /// assert_eq!(planar[(1, 1)], 11.0);
+    /// ```
+    pub fn select(self, jacobian: &DMatrix<f64>) -> Result<DMatrix<f64>, ConditioningError> {
+        if jacobian.nrows() != 6 {
+            return Err(ConditioningError::NotGeometric {
+                rows: jacobian.nrows(),
+            });
+        }
+        Ok(jacobian.select_rows(self.rows()))
+    }
+
+    /// The task a chain is analysed for when none is named: [`Task::Planar`] for planar chains
+    /// ([`is_planar`]), [`Task::Pose`] for chains with six or more variables, and
+    /// [`Task::Position`] otherwise.
+    ///
+    /// ```
+    /// use kinc::conditioning::Task;
+    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5e.yaml")).unwrap();
+    /// let model = kinc::front::load_str("ur5e.yaml", &text).model.unwrap();
+    /// assert_eq!(Task::default_for(&model.main_chain().unwrap()), Task::Pose);
+    /// ```
+    pub fn default_for(chain: &Chain) -> Task {
+        if is_planar(chain) {
+            Task::Planar
+        } else if chain.dof() >= 6 {
+            Task::Pose
+        } else {
+            Task::Position
+        }
+    }
+}
+
+impl fmt::Display for Task {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl FromStr for Task {
+    type Err = ConditioningError;
+
+    /// Parses `pose`, `position` or `planar`.
+    fn from_str(s: &str) -> Result<Task, ConditioningError> {
+        Task::ALL
+            .into_iter()
+            .find(|t| t.as_str() == s)
+            .ok_or_else(|| ConditioningError::UnknownTask {
+                name: s.to_string(),
+            })
+    }
+}
+
+/// Whether a chain moves its tip in the base `x`-`y` plane only: every revolute joint turns
+/// about an axis parallel to the base `z` axis and every prismatic joint slides perpendicular to
+/// it (the seed's planar mechanisms: 1R, 2R, 3R, 2P, PR and Roger's arms).
+///
+/// Joint axes are compared at `q = 0`; rotations about parallel axes keep them parallel, so
+/// the answer holds at every configuration.
+///
+/// ```
+/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_3r.yaml")).unwrap();
+/// let model = kinc::front::load_str("planar_3r.yaml", &text).model.unwrap();
+/// assert!(kinc::conditioning::is_planar(&model.main_chain().unwrap()));
+/// ```
+pub fn is_planar(chain: &Chain) -> bool {
+    const TOLERANCE: f64 = 1e-9;
+    let axes = base_axes(chain);
+    !axes.is_empty()
+        && axes.iter().all(|(kind, axis)| match kind {
+            MotionKind::Rotate => (axis.z.abs() - 1.0).abs() < TOLERANCE,
+            MotionKind::Translate => axis.z.abs() < TOLERANCE,
+        })
+}
+
+/// Every joint's motion kind and unit axis in the chain's base frame at `q = 0`.
+fn base_axes(chain: &Chain) -> Vec<(MotionKind, Vector3<f64>)> {
+    let zeros = vec![0.0; chain.dof()];
+    let mut pose = Frame::identity();
+    let mut axes = Vec::new();
+    for segment in &chain.segments {
+        pose = pose.then(&segment.fixed_before);
+        if let Some(motion) = &segment.motion {
+            axes.push((motion.kind, pose.rotation * motion.axis));
+            pose = pose.then(&motion.transform(&zeros));
+        }
+        pose = pose.then(&segment.fixed_after);
+    }
+    axes
+}
+
+/// Checks that `q` has one finite value per chain variable.
+pub(crate) fn check_configuration(chain: &Chain, q: &[f64]) -> Result<(), ConditioningError> {
+    if q.len() != chain.dof() {
+        return Err(ConditioningError::WrongVariableCount {
+            chain: chain.label(),
+            expected: chain.dof(),
+            got: q.len(),
+        });
+    }
+    if let Some(index) = q.iter().position(|v| !v.is_finite()) {
+        return Err(ConditioningError::NotFinite {
+            what: format!("joint value {} (`{}`)", index + 1, chain.variables[index].name),
+        });
+    }
+    Ok(())
+}
+
+/// One principal axis of an ellipsoid: a unit direction in task space and a half-length.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Unit direction, one entry per task row. Its sign is chosen so that its largest entry
+    /// is positive.
+    pub direction: DVector<f64>,
+    /// Half-length along the direction; `f64::INFINITY` for an unbounded force axis at a
+    /// singularity.
+    pub length: f64,
+}
+
+/// Conditioning of a task Jacobian `J` (m task rows × n joint variables).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Conditioning {
+    /// The task Jacobian analysed.
+    pub jacobian: DMatrix<f64>,
+    /// Singular values of `J`, descending (`min(m, n)` of them).
+    pub singular_values: Vec<f64>,
+    /// Eigenvalues of `JJᵀ`, descending, never negative (`m` of them). Those past the rank are
+    /// exactly zero.
+    pub eigenvalues: Vec<f64>,
+    /// Unit eigenvectors of `JJᵀ` as columns (m×m), in the order of
+    /// [`Conditioning::eigenvalues`].
+    pub eigenvectors: DMatrix<f64>,
+    /// Numerical rank of `J`: singular values above [`Conditioning::tolerance`].
+    pub rank: usize,
+    /// Singular values at or below this are taken as zero: `1e-10 · max(1, σ₁)`.
+    pub tolerance: f64,
+}
+
+impl Conditioning {
+    /// Analyses a task Jacobian (any m×n with m, n ≥ 1 and finite entries).
+    ///
+    /// ```
+    /// use kinc::conditioning::Conditioning;
+    /// let j = nalgebra::DMatrix::from_row_slice(1, 2, &[1.0, 1.0]); // exercise 10's gaze task
+    /// let c = Conditioning::new(&j).unwrap();
+    /// assert_eq!(c.eigenvalues, vec![2.0]);
+    /// assert!((c.manipulability() - 2f64.sqrt()).abs() < 1e-15);
+    /// ```
+    pub fn new(jacobian: &DMatrix<f64>) -> Result<Conditioning, ConditioningError> {
+        let (m, n) = jacobian.shape();
+        if m == 0 || n == 0 {
+            return Err(ConditioningError::Empty { rows: m, columns: n });
+        }
+        if jacobian.iter().any(|v| !v.is_finite()) {
+            return Err(ConditioningError::NotFinite {
+                what: "the Jacobian".into(),
+            });
+        }
+        let svd = nalgebra::linalg::SVD::try_new(jacobian.clone(), false, false, 1e-15, 10_000)
+            .ok_or(ConditioningError::NoConvergence)?;
+        let singular_values: Vec<f64> = svd.singular_values.iter().copied().collect();
+        let largest = singular_values.first().copied().unwrap_or(0.0);
+        let tolerance = 1e-10 * largest.max(1.0);
+        let rank = singular_values.iter().filter(|&&s| s > tolerance).count();
+
+        let jjt = jacobian * jacobian.transpose();
+        let eigen = nalgebra::linalg::SymmetricEigen::try_new(jjt, 1e-15, 10_000)
+            .ok_or(ConditioningError::NoConvergence)?;
+        let mut order: Vec<usize> = (0..m).collect();
+        order.sort_by(|&a, &b| eigen.eigenvalues[b].total_cmp(&eigen.eigenvalues[a]));
+        let eigenvalues: Vec<f64> = order
+            .iter()
+            .enumerate()
+            .map(|(i, &k)| {
+                if i < rank {
+                    eigen.eigenvalues[k].max(0.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut eigenvectors = DMatrix::zeros(m, m);
+        for (i, &k) in order.iter().enumerate() {
+            let mut v = eigen.eigenvectors.column(k).into_owned();
+            orient(&mut v);
+            eigenvectors.set_column(i, &v);
+        }
+        Ok(Conditioning {
+            jacobian: jacobian.clone(),
+            singular_values,
+            eigenvalues,
+            eigenvectors,
+            rank,
+            tolerance,
+        })
+    }
+
+    /// Analyses a chain at configuration `q` for a task, from the evaluator's Jacobian.
+    ///
+    /// ```
+    /// use kinc::conditioning::{Conditioning, Task};
+    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+    /// let model = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap();
+    /// let chain = model.main_chain().unwrap();
+    /// let c = Conditioning::at(&chain, &[0.3, 0.0], Task::Planar).unwrap(); // elbow straight
+    /// assert!(c.is_singular() && c.condition_number().is_infinite());
+    /// assert!(Conditioning::at(&chain, &[0.3], Task::Planar).is_err()); // one value short
+    /// ```
+    pub fn at(chain: &Chain, q: &[f64], task: Task) -> Result<Conditioning, ConditioningError> {
+        check_configuration(chain, q)?;
+        if chain.dof() == 0 {
+            return Err(ConditioningError::NoVariables {
+                chain: chain.label(),
+            });
+        }
+        Conditioning::new(&task.select(&eval::jacobian(chain, q))?)
+    }
+
+    /// Number of task rows `m`.
+    pub fn rows(&self) -> usize {
+        self.jacobian.nrows()
+    }
+
+    /// Number of joint variables `n`.
+    pub fn columns(&self) -> usize {
+        self.jacobian.ncols()
+    }
+
+    /// Whether `J` has lost rank for the task (rank < m): some task velocity cannot be made.
+    pub fn is_singular(&self) -> bool {
+        self.rank < self.rows()
+    }
+
+    /// Whether the chain has more variables than the task has rows and `J` is full rank
+    /// (Section 4.8), so it can move without moving the task.
+    pub fn is_redundant(&self) -> bool {
+        self.columns() > self.rows() && !self.is_singular()
+    }
+
+    /// Manipulability: `|det J|` for square `J`, `√det(JJᵀ)` otherwise (zero when `J` has
+    /// fewer columns than rows).
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let c = kinc::conditioning::Conditioning::new(&j).unwrap();
+    /// assert_eq!(c.manipulability(), 6.0);
+    /// ```
+    pub fn manipulability(&self) -> f64 {
+        let (m, n) = self.jacobian.shape();
+        if m == n {
+            self.jacobian.clone().lu().determinant().abs()
+        } else if m < n {
+            let jjt = &self.jacobian * self.jacobian.transpose();
+            jjt.lu().determinant().max(0.0).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// The condition number `σ₁/σₘ` of `J` (≥ 1), or `f64::INFINITY` at a singularity.
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let c = kinc::conditioning::Conditioning::new(&j).unwrap();
+    /// assert!((c.condition_number() - 1.5).abs() < 1e-15);
+    /// ```
+    pub fn condition_number(&self) -> f64 {
+        if self.is_singular() {
+            f64::INFINITY
+        } else {
+            self.singular_values[0] / self.singular_values[self.rows() - 1]
+        }
+    }
+
+    /// Distance to the nearest singularity: the smallest task singular value `σₘ`, which is the
+    /// 2-norm distance from `J` to the nearest Jacobian that has lost rank (zero at a
+    /// singularity, and when `J` has fewer columns than rows).
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let c = kinc::conditioning::Conditioning::new(&j).unwrap();
+    /// assert!((c.singularity_distance() - 2.0).abs() < 1e-15);
+    /// ```
+    pub fn singularity_distance(&self) -> f64 {
+        if self.is_singular() {
+            0.0
+        } else {
+            self.singular_values[self.rows() - 1]
+        }
+    }
+
+    /// The velocity (manipulability) ellipsoid, Equation 4.20: the task velocities reached by
+    /// joint velocities `q̇ᵀq̇ ≤ 1`. Axes along the eigenvectors of `JJᵀ`, half-lengths `√λᵢ`,
+    /// largest first.
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let axes = kinc::conditioning::Conditioning::new(&j).unwrap().velocity_ellipsoid();
+    /// assert!((axes[0].length - 3.0).abs() < 1e-12 && (axes[0].direction[1] - 1.0).abs() < 1e-12);
+    /// ```
+    pub fn velocity_ellipsoid(&self) -> Vec<Axis> {
+        self.axes(|lambda| lambda.sqrt())
+    }
+
+    /// The force ellipsoid, Equation 4.22: the endpoint forces produced by joint torques
+    /// `τᵀτ ≤ 1`. Same axes as the velocity ellipsoid, half-lengths `1/√λᵢ` (infinite where
+    /// `λᵢ = 0`: at a singularity the structure carries a load along that axis without torque).
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let axes = kinc::conditioning::Conditioning::new(&j).unwrap().force_ellipsoid();
+    /// assert!((axes[0].length - 1.0 / 3.0).abs() < 1e-12);
+    /// ```
+    pub fn force_ellipsoid(&self) -> Vec<Axis> {
+        self.axes(|lambda| {
+            if lambda > 0.0 {
+                1.0 / lambda.sqrt()
+            } else {
+                f64::INFINITY
+            }
+        })
+    }
+
+    /// The Cartesian displacement per encoder tick along each principal axis (Section 4.7.2):
+    /// a joint resolution of `tick` (rad or m) maps to `√λᵢ · tick` along eigenvector `i`. The
+    /// smallest is the direction the joint sensors resolve most finely.
+    ///
+    /// ```
+    /// use kinc::conditioning::{Conditioning, encoder_tick};
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let res = Conditioning::new(&j).unwrap().encoder_resolution(encoder_tick(8));
+    /// assert!((res[1].length - 2.0 * 2.0 * std::f64::consts::PI / 256.0).abs() < 1e-15);
+    /// ```
+    pub fn encoder_resolution(&self, tick: f64) -> Vec<Axis> {
+        self.axes(|lambda| lambda.sqrt() * tick.abs())
+    }
+
+    /// Joint torques (or forces) that hold an endpoint force, Equation 4.21: `τ = Jᵀf`, with
+    /// one entry of `force` per task row (a wrench `[f; m]` for [`Task::Pose`]).
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let c = kinc::conditioning::Conditioning::new(&j).unwrap();
+    /// let tau = c.joint_torques(&[0.0, -1.0]).unwrap();
+    /// assert_eq!(tau.as_slice(), &[-3.0, 0.0]);
+    /// assert!(c.joint_torques(&[1.0]).is_err());
+    /// ```
+    pub fn joint_torques(&self, force: &[f64]) -> Result<DVector<f64>, ConditioningError> {
+        if force.len() != self.rows() {
+            return Err(ConditioningError::WrongForceLength {
+                expected: self.rows(),
+                got: force.len(),
+            });
+        }
+        if force.iter().any(|v| !v.is_finite()) {
+            return Err(ConditioningError::NotFinite {
+                what: "the force".into(),
+            });
+        }
+        Ok(self.jacobian.transpose() * DVector::from_column_slice(force))
+    }
+
+    fn axes(&self, length: impl Fn(f64) -> f64) -> Vec<Axis> {
+        self.eigenvalues
+            .iter()
+            .enumerate()
+            .map(|(i, &lambda)| Axis {
+                direction: self.eigenvectors.column(i).into_owned(),
+                length: length(lambda),
+            })
+            .collect()
+    }
+}
+
+/// The joint resolution of an encoder with `bits` bits over one turn: `2π / 2^bits` rad per
+/// tick (the seed's 8-bit example: `2π/256`).
+///
+/// ```
+/// assert_eq!(kinc::conditioning::encoder_tick(8), 2.0 * std::f64::consts::PI / 256.0);
+/// ```
+pub fn encoder_tick(bits: u32) -> f64 {
+    std::f64::consts::TAU / 2f64.powi(bits.min(1023) as i32)
+}
+
+/// Flips `v` so that its entry of largest magnitude is positive, for reproducible output.
+pub(crate) fn orient(v: &mut DVector<f64>) {
+    let mut best = 0.0f64;
+    let mut sign = 1.0;
+    for &x in v.iter() {
+        if x.abs() > best + 1e-12 {
+            best = x.abs();
+            sign = x.signum();
+        }
+    }
+    if sign < 0.0 {
+        v.neg_mut();
+    }
+    for x in v.iter_mut() {
+        *x += 0.0; // no negative zeros
+    }
+}
+
+/// Why conditioning could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ConditioningError {
+    /// The configuration has the wrong number of values.
+    #[error("chain {chain} has {expected} joint variable{}, but {got} value{} were given", plural(*expected), plural(*got))]
+    WrongVariableCount {
+        /// The chain, as `base:tip`.
+        chain: String,
+        /// Its number of variables.
+        expected: usize,
+        /// The number of values given.
+        got: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("{what} is not a finite number")]
+    NotFinite {
+        /// What was not finite.
+        what: String,
+    },
+    /// The chain has no joint variables to analyse.
+    #[error("chain {chain} has no moving joints")]
+    NoVariables {
+        /// The chain, as `base:tip`.
+        chain: String,
+    },
+    /// A task Jacobian with no rows or no columns.
+    #[error("the Jacobian is {rows}×{columns}; it needs at least one row and one column")]
+    Empty {
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        columns: usize,
+    },
+    /// Task rows were asked of a matrix that is not a 6×n geometric Jacobian.
+    #[error("a geometric Jacobian has 6 rows, this one has {rows}")]
+    NotGeometric {
+        /// Rows given.
+        rows: usize,
+    },
+    /// The endpoint force has the wrong number of entries.
+    #[error("the task has {expected} row{}, but the force has {got} entr{}", plural(*expected), if *got == 1 { "y" } else { "ies" })]
+    WrongForceLength {
+        /// Task rows.
+        expected: usize,
+        /// Entries given.
+        got: usize,
+    },
+    /// An unknown task name.
+    #[error("unknown task `{name}` (expected pose, position or planar)")]
+    UnknownTask {
+        /// The name given.
+        name: String,
+    },
+    /// The eigen or singular value decomposition did not converge.
+    #[error("the decomposition of the Jacobian did not converge")]
+    NoConvergence,
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::front::load_str;
+    use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+    fn robot(name: &str) -> crate::model::Model {
+        let path = format!("{}/../../robots/{name}.yaml", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).expect("robot file");
+        load_str(&path, &text).model.expect("valid robot")
+    }
+
+    #[test]
+    fn planar_2r_matches_the_seed() {
+        let model = robot("planar_2r");
+        let chain = model.main_chain().expect("chain");
+        let c = Conditioning::at(&chain, &[FRAC_PI_4, FRAC_PI_2], Task::Planar).expect("ok");
+        let s5 = 5f64.sqrt();
+        assert!((c.eigenvalues[0] - (3.0 + s5) / 2.0).abs() < 1e-12);
+        assert!((c.eigenvalues[1] - (3.0 - s5) / 2.0).abs() < 1e-12);
+        // Eigenvectors of JJᵀ diagonalise it.
+        let jjt = &c.jacobian * c.jacobian.transpose();
+        for i in 0..2 {
+            let v = c.eigenvectors.column(i);
+            assert!((&jjt * v - v * c.eigenvalues[i]).norm() < 1e-12);
+        }
+        // |det J| = l1 l2 |sin θ2|; condition number λ1/λ2 under the square root.
+        assert!((c.manipulability() - 1.0).abs() < 1e-12);
+        let expected = ((3.0 + s5) / (3.0 - s5)).sqrt();
+        assert!((c.condition_number() - expected).abs() < 1e-12);
+        let v = c.velocity_ellipsoid();
+        let f = c.force_ellipsoid();
+        for (a, b) in v.iter().zip(&f) {
+            assert!((a.length * b.length - 1.0).abs() < 1e-12);
+            assert_eq!(a.direction, b.direction);
+        }
+    }
+
+    #[test]
+    fn singular_configurations_give_no_nan() {
+        let model = robot("planar_2r");
+        let chain = model.main_chain().expect("chain");
+        for q2 in [0.0, PI, -PI] {
+            let c = Conditioning::at(&chain, &[0.7, q2], Task::Planar).expect("ok");
+            assert!(c.is_singular());
+            assert_eq!(c.singularity_distance(), 0.0);
+            assert!(c.manipulability() < 1e-12);
+            assert!(c.eigenvalues.iter().all(|v| v.is_finite()));
+            assert!(c.force_ellipsoid()[1].length.is_infinite());
+            assert_eq!(c.velocity_ellipsoid()[1].length, 0.0);
+        }
+        // A 2-DOF arm cannot make a 6-D pose velocity: singular everywhere, but no NaN.
+        let c = Conditioning::at(&chain, &[0.7, 1.0], Task::Pose).expect("ok");
+        assert_eq!(c.rank, 2);
+        assert!(c.is_singular() && c.manipulability() == 0.0);
+        assert!(c.eigenvalues.iter().all(|v| v.is_finite() && *v >= 0.0));
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let model = robot("planar_2r");
+        let chain = model.main_chain().expect("chain");
+        let err = Conditioning::at(&chain, &[0.0, 0.0, 0.0], Task::Planar).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "chain base:tool has 2 joint variables, but 3 values were given"
+        );
+        assert!(Conditioning::at(&chain, &[f64::NAN, 0.0], Task::Planar).is_err());
+        assert!(Conditioning::new(&DMatrix::zeros(0, 3)).is_err());
+        assert!("twist".parse::<Task>().is_err());
+        assert_eq!("position".parse::<Task>(), Ok(Task::Position));
+    }
+
+    #[test]
+    fn planar_detection() {
+        for (name, planar) in [
+            ("planar_1r", true),
+            ("planar_2r", true),
+            ("planar_3r", true),
+            ("planar_2p", true),
+            ("planar_pr", true),
+            ("roger", true),
+            ("ur5e", false),
+            ("puma560", false),
+        ] {
+            let chain = robot(name).main_chain().expect("chain");
+            assert_eq!(is_planar(&chain), planar, "{name}");
+        }
+    }
+
+    #[test]
+    fn redundant_3r_has_a_well_defined_manipulability() {
+        let chain = robot("planar_3r").main_chain().expect("chain");
+        let q = [0.3, 0.9, -0.4];
+        let c = Conditioning::at(&chain, &q, Task::Planar).expect("ok");
+        assert!(c.is_redundant());
+        let product: f64 = c.singular_values.iter().product();
+        assert!((c.manipulability() - product).abs() < 1e-12);
+    }
+}
