@@ -11,8 +11,8 @@
     loadCobra600Robot): joint 1 +-105 deg, joint 2 +-157.5 deg, joint 3 0 .. 0.21 m; joint 4
     rotates freely (continuous). (mdl_cobra600.m itself gives narrower "hardstop" limits,
     +-50 deg and +-88 deg.)
-  * Speeds and efforts were not in our sources: effort="0" velocity="0" mean "not given",
-    as in the ROS-Industrial URDFs (the URDF spec requires the attributes).
+  * Speeds and efforts were not in our sources, so the <limit> elements leave them out (kinc
+    reads them as "not given"; the URDF spec asks for them, and ROS tools may want them added).
 
   Frames: the joint origins are the standard-DH rows converted exactly: joint_1 at base_link,
   joint_2 at (a1, 0, d1), then the alpha = pi turn, so joint_3 slides along -z of base_link
@@ -32,7 +32,7 @@
     <child link="link_1"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-1.8325957145940461" upper="1.8325957145940461" effort="0" velocity="0"/>
+    <limit lower="-1.8325957145940461" upper="1.8325957145940461"/>
   </joint>
 
   <!-- theta2: the outer arm, a1 = 0.325 m out and d1 = 0.387 m up -->
@@ -41,7 +41,7 @@
     <child link="link_2"/>
     <origin xyz="0.325 0 0.387" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-2.748893571891069" upper="2.748893571891069" effort="0" velocity="0"/>
+    <limit lower="-2.748893571891069" upper="2.748893571891069"/>
   </joint>
 
   <!-- d3: the quill, a2 = 0.275 m out, its frame turned by alpha2 = pi about x (z down) -->
@@ -50,7 +50,7 @@
     <child link="link_3"/>
     <origin xyz="0.275 0 0" rpy="3.141592653589793 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="0" upper="0.21" effort="0" velocity="0"/>
+    <limit lower="0" upper="0.21"/>
   </joint>
 
   <!-- theta4: the tool roll about the (downward) quill axis -->

@@ -517,6 +517,32 @@ impl Lowering<'_> {
         );
     }
 
+    /// In a file whose angles are in degrees, an angle written with `pi`, `tau`, `deg(..)` or
+    /// `rad(..)` is an error: it is evaluated in radians and would be scaled again.
+    fn reject_radian_expression(&mut self, span: Span, what: &str) {
+        if self.units.angle == 1.0 || !span.is_known() {
+            return;
+        }
+        let rest = &self.source.text[span.start..];
+        let end = if rest.starts_with('[') {
+            rest.find(']').map_or(rest.len(), |i| i + 1)
+        } else {
+            (span.end - span.start).max(1)
+        };
+        let written = rest[..end.min(rest.len())].lines().next().unwrap_or("");
+        let radian_words = ["pi", "tau", "deg(", "rad("];
+        if radian_words.iter().any(|w| written.contains(w)) {
+            self.errors.push(
+                Diagnostic::error(
+                    Code::BadValue,
+                    format!("{what} `{written}` is a radian expression, but this file's angles are in degrees"),
+                    span,
+                )
+                .with_hint("write the angle in degrees (e.g. 90), or set `units: {angle: rad}`"),
+            );
+        }
+    }
+
     fn finite(&mut self, value: &Num, what: &str) -> f64 {
         if !value.value.is_finite() {
             let span = self.span(value);
@@ -564,10 +590,11 @@ impl Lowering<'_> {
             .xyz
             .as_ref()
             .map_or([0.0; 3], |v| self.vector(v, "xyz"));
-        let rpy = origin
-            .rpy
-            .as_ref()
-            .map_or([0.0; 3], |v| self.vector(v, "rpy"));
+        let rpy = origin.rpy.as_ref().map_or([0.0; 3], |v| {
+            let span = self.span(v);
+            self.reject_radian_expression(span, "rpy");
+            self.vector(v, "rpy")
+        });
         Frame::xyz_rpy(
             xyz.map(|x| self.units.length(x)),
             rpy.map(|x| self.units.angle(x)),
@@ -618,6 +645,14 @@ impl Lowering<'_> {
             return (Limits::default(), span);
         };
         let l = &entry.value;
+        if kind != JointKind::Prismatic {
+            for (value, what) in [(&l.lower, "lower limit"), (&l.upper, "upper limit")] {
+                if let Some(value) = value {
+                    let span = self.span(value);
+                    self.reject_radian_expression(span, what);
+                }
+            }
+        }
         let units = self.units;
         let mut value = |v: &Option<Num>, what: &str| v.as_ref().map(|v| self.finite(v, what));
         let limits = Limits {
@@ -771,6 +806,12 @@ impl Lowering<'_> {
                 .joint
                 .as_ref()
                 .map_or_else(|| format!("joint{}", i + 1), |n| n.value.clone());
+            for (value, what) in [(&r.theta, "theta"), (&r.alpha, "alpha")] {
+                if let Some(value) = value {
+                    let span = self.span(value);
+                    self.reject_radian_expression(span, what);
+                }
+            }
             let mut num =
                 |v: &Option<Num>, what: &str| v.as_ref().map_or(0.0, |v| self.finite(v, what));
             let (theta, d, a, alpha) = (
@@ -956,6 +997,17 @@ mod tests {
         assert_eq!(j.origin.translation.x, 0.1625);
         assert_eq!(j.origin.rotation[(1, 2)], -1.0);
         assert!((j.limits.upper.unwrap_or(0.0) - std::f64::consts::PI).abs() < 1e-15);
+    }
+
+    #[test]
+    fn radian_expressions_are_rejected_in_degree_files() {
+        let text = "name: r\nunits: {angle: deg}\nlinks: [a, b]\njoints:\n  - {name: j, type: revolute, parent: a, child: b, origin: {rpy: [pi/2, 0, 0]}, limits: {lower: -90, upper: 90}}\n";
+        let d = first_error(text);
+        assert_eq!(d.code, Code::BadValue, "{d}");
+        assert_eq!(d.span.line, 5, "{d}");
+        let dh = "name: r\nunits: {angle: deg}\ndh:\n  convention: standard\n  rows:\n    - {theta: 0, d: 1, a: 0, alpha: pi/2, limits: {lower: -90, upper: 90}}\n";
+        let d = first_error(dh);
+        assert_eq!((d.code, d.span.line), (Code::BadValue, 6), "{d}");
     }
 
     #[test]
