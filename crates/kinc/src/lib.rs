@@ -40,3 +40,5 @@ pub mod model;
 pub mod redundancy;
 pub mod symbolic;
 pub mod valid;
+pub mod vision;
+pub mod workspace;
