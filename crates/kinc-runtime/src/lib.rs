@@ -42,6 +42,8 @@
 
 #![no_std]
 
+pub mod subproblem;
+
 pub use nalgebra;
 use nalgebra::{Isometry3, Matrix3, Rotation3, SMatrix, Translation3, UnitQuaternion};
 

@@ -1,0 +1,363 @@
+//! The geometric subproblems that closed-form IK is assembled from (Paden–Kahan 1–4, plus the
+//! prismatic line–sphere case), written for unit axes through the origin.
+//!
+//! Each solver returns [`Roots`]: at most two angles (or lengths), plus a `singular` flag when
+//! the answer is a representative of infinitely many (a degenerate configuration) or a double
+//! root (a workspace boundary), or when no exact solution exists and the least-squares one is
+//! returned within tolerance. None of them allocate, panic or return NaN for finite input.
+//!
+//! # Example
+//!
+//! ```
+//! use kinc_runtime::nalgebra::Vector3;
+//! use kinc_runtime::subproblem::{rotate, sp1};
+//! let k = Vector3::z();
+//! let p = Vector3::new(1.0, 0.0, 0.3);
+//! let q = rotate(&k, 0.7, &p);
+//! let root = sp1(&p, &q, &k);
+//! assert!((root.first() - 0.7).abs() < 1e-15);
+//! ```
+
+use nalgebra::Vector3;
+
+/// Relative tolerance below which a quantity counts as zero, and within which an almost-valid
+/// cosine is clamped to ±1.
+pub const TOLERANCE: f64 = 1e-9;
+
+/// Up to two solutions of a subproblem.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Roots {
+    values: [f64; 2],
+    len: u8,
+    /// The solution is degenerate, a double root, or least-squares within tolerance.
+    pub singular: bool,
+}
+
+impl Roots {
+    /// No solution.
+    pub const NONE: Roots = Roots {
+        values: [0.0; 2],
+        len: 0,
+        singular: false,
+    };
+
+    /// One solution.
+    pub fn one(value: f64, singular: bool) -> Roots {
+        Roots {
+            values: [value, 0.0],
+            len: 1,
+            singular,
+        }
+    }
+
+    /// Two solutions.
+    pub fn two(a: f64, b: f64) -> Roots {
+        Roots {
+            values: [a, b],
+            len: 2,
+            singular: false,
+        }
+    }
+
+    /// The solutions.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values[..self.len as usize]
+    }
+
+    /// Number of solutions.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Whether there is no solution.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The first solution (0 when there is none).
+    pub fn first(&self) -> f64 {
+        self.values[0]
+    }
+}
+
+/// `R(k, θ)·p` by Rodrigues' formula (`k` unit).
+#[inline]
+pub fn rotate(k: &Vector3<f64>, theta: f64, p: &Vector3<f64>) -> Vector3<f64> {
+    let (s, c) = theta.sin_cos();
+    rotate_sc(k, s, c, p)
+}
+
+/// `R(k, θ)·p` given `sin θ` and `cos θ`.
+#[inline]
+pub fn rotate_sc(k: &Vector3<f64>, s: f64, c: f64, p: &Vector3<f64>) -> Vector3<f64> {
+    let kp = k.dot(p);
+    p * c + k.cross(p) * s + k * (kp * (1.0 - c))
+}
+
+/// Wraps an angle into `(-π, π]`.
+#[inline]
+pub fn wrap(theta: f64) -> f64 {
+    use core::f64::consts::{PI, TAU};
+    let mut t = theta % TAU;
+    if t > PI {
+        t -= TAU;
+    } else if t <= -PI {
+        t += TAU;
+    }
+    t
+}
+
+/// Subproblem 1: `θ` with `R(k, θ)·p1 = p2`. When `p1` lies on the axis every angle works;
+/// `0` is returned, flagged singular. When no exact solution exists, the least-squares angle
+/// is returned.
+#[inline]
+pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
+    let a = p1 - k * k.dot(p1);
+    let b = p2 - k * k.dot(p2);
+    let scale = p1.norm().max(p2.norm()).max(f64::MIN_POSITIVE);
+    if a.norm() <= TOLERANCE * scale || b.norm() <= TOLERANCE * scale {
+        return Roots::one(0.0, true);
+    }
+    Roots::one(libm_atan2(k.dot(&a.cross(&b)), a.dot(&b)), false)
+}
+
+/// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: zero, one (tangent, flagged singular) or two
+/// solutions. A constant left side that equals `d` (every angle works) gives `0`, flagged.
+#[inline]
+pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Roots {
+    // hᵀR(k,θ)p = A cos θ + B sin θ + C
+    let kp = k.dot(p);
+    let c_term = h.dot(k) * kp;
+    let a = h.dot(&(p - k * kp));
+    let b = h.dot(&k.cross(p));
+    let r = (a * a + b * b).sqrt();
+    let scale = h.norm() * p.norm() + d.abs();
+    let rhs = d - c_term;
+    if r <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
+        return if rhs.abs() <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
+            Roots::one(0.0, true)
+        } else {
+            Roots::NONE
+        };
+    }
+    let phi = libm_atan2(b, a);
+    let cosine = rhs / r;
+    if cosine.abs() > 1.0 + TOLERANCE {
+        return Roots::NONE;
+    }
+    if cosine.abs() >= 1.0 - TOLERANCE * TOLERANCE {
+        let base = if cosine > 0.0 {
+            phi
+        } else {
+            phi + core::f64::consts::PI
+        };
+        return Roots::one(wrap(base), true);
+    }
+    let delta = cosine.acos();
+    Roots::two(wrap(phi + delta), wrap(phi - delta))
+}
+
+/// Subproblem 3: `θ` with `‖R(k, θ)·p1 − p2‖ = d`.
+#[inline]
+pub fn sp3(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Roots {
+    // ‖Rp1‖² + ‖p2‖² − 2 p2ᵀRp1 = d²
+    let rhs = 0.5 * (p1.norm_squared() + p2.norm_squared() - d * d);
+    sp4(p2, p1, k, rhs)
+}
+
+/// Subproblem 2: `(θ1, θ2)` with `R(k1, θ1)·p1 = R(k2, θ2)·p2`, for non-parallel axes: up to
+/// two pairs, returned as `([θ1, θ2], ...)` pairs in `first` and `second`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pairs {
+    values: [[f64; 2]; 2],
+    len: u8,
+    /// The solution is degenerate, a double root, or least-squares within tolerance.
+    pub singular: bool,
+}
+
+impl Pairs {
+    /// No solution.
+    pub const NONE: Pairs = Pairs {
+        values: [[0.0; 2]; 2],
+        len: 0,
+        singular: false,
+    };
+
+    /// The solutions.
+    pub fn as_slice(&self) -> &[[f64; 2]] {
+        &self.values[..self.len as usize]
+    }
+
+    /// Number of solutions.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Whether there is no solution.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
+/// Subproblem 2 (see [`Pairs`]). The axes must not be parallel; when they are, or when `p1` or
+/// `p2` lies on its axis, a representative is returned flagged singular.
+#[inline]
+pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3<f64>) -> Pairs {
+    // The common image x satisfies k1·x = k1·p1, k2·x = k2·p2, ‖x‖ = ‖p1‖ (= ‖p2‖).
+    let c12 = k1.dot(k2);
+    let cross = k1.cross(k2);
+    let sin2 = cross.norm_squared();
+    let scale = p1.norm().max(p2.norm());
+    if sin2 <= TOLERANCE * TOLERANCE || scale <= f64::MIN_POSITIVE {
+        return Pairs::NONE;
+    }
+    let (a1, a2) = (k1.dot(p1), k2.dot(p2));
+    let alpha = (a1 - c12 * a2) / sin2;
+    let beta = (a2 - c12 * a1) / sin2;
+    let in_plane = k1 * alpha + k2 * beta;
+    let radius_sq = 0.5 * (p1.norm_squared() + p2.norm_squared());
+    let gamma_sq = (radius_sq - in_plane.norm_squared()) / sin2;
+    let tolerance = TOLERANCE * scale * scale / sin2;
+    if gamma_sq < -tolerance {
+        return Pairs::NONE;
+    }
+    // The rotations taking p1 and p2 to the common image x.
+    let pair = |x: &Vector3<f64>| -> ([f64; 2], bool) {
+        let t1 = sp1(p1, x, k1);
+        let t2 = sp1(p2, x, k2);
+        ([t1.first(), t2.first()], t1.singular || t2.singular)
+    };
+    if gamma_sq <= tolerance {
+        let (angles, _) = pair(&in_plane);
+        return Pairs {
+            values: [angles, [0.0; 2]],
+            len: 1,
+            singular: true,
+        };
+    }
+    let gamma = gamma_sq.sqrt();
+    let (first, s1) = pair(&(in_plane + cross * gamma));
+    let (second, s2) = pair(&(in_plane - cross * gamma));
+    Pairs {
+        values: [first, second],
+        len: 2,
+        singular: s1 || s2,
+    }
+}
+
+/// The prismatic case: `t` with `‖a + t·h‖ = d` for a unit `h` (a line meeting a sphere).
+#[inline]
+pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
+    let b = a.dot(h);
+    let disc = b * b - a.norm_squared() + d * d;
+    let scale = a.norm_squared() + d * d;
+    if disc < -TOLERANCE * scale {
+        return Roots::NONE;
+    }
+    if disc <= TOLERANCE * scale {
+        return Roots::one(-b, true);
+    }
+    let root = disc.sqrt();
+    Roots::two(-b + root, -b - root)
+}
+
+#[inline]
+fn libm_atan2(y: f64, x: f64) -> f64 {
+    y.atan2(x)
+}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::*;
+
+    fn vectors(seed: u64, n: usize) -> std::vec::Vec<Vector3<f64>> {
+        // A small deterministic generator (no dependencies in this crate).
+        let mut state = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        (0..n)
+            .map(|_| Vector3::new(next(), next(), next()))
+            .collect()
+    }
+
+    #[test]
+    fn sp1_recovers_the_angle() {
+        for (i, v) in vectors(1, 200).chunks(2).enumerate() {
+            let k = v[0].normalize();
+            let theta = wrap(i as f64 * 0.37 - 3.0);
+            let p2 = rotate(&k, theta, &v[1]);
+            let r = sp1(&v[1], &p2, &k);
+            assert!((wrap(r.first() - theta)).abs() < 1e-9, "{i}");
+        }
+    }
+
+    #[test]
+    fn sp4_and_sp3_solutions_satisfy_their_equations() {
+        for v in vectors(2, 600).chunks(3) {
+            let (h, p, k) = (v[0], v[1], v[2].normalize());
+            let theta = v[0].x * 3.0;
+            let d = h.dot(&rotate(&k, theta, &p));
+            let roots = sp4(&h, &p, &k, d);
+            assert!(!roots.is_empty());
+            assert!(
+                roots
+                    .as_slice()
+                    .iter()
+                    .any(|t| wrap(t - theta).abs() < 1e-7)
+            );
+            for t in roots.as_slice() {
+                assert!((h.dot(&rotate(&k, *t, &p)) - d).abs() < 1e-9);
+            }
+            let dist = (rotate(&k, theta, &p) - h).norm();
+            for t in sp3(&p, &h, &k, dist).as_slice() {
+                assert!(((rotate(&k, *t, &p) - h).norm() - dist).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn sp2_solutions_satisfy_the_equation() {
+        for v in vectors(3, 800).chunks(4) {
+            let (k1, k2, p1) = (v[0].normalize(), v[1].normalize(), v[2]);
+            let (t1, t2) = (v[3].x * 3.0, v[3].y * 3.0);
+            let target = rotate(&k1, t1, &p1);
+            let p2 = rotate(&k2, -t2, &target);
+            let pairs = sp2(&p1, &p2, &k1, &k2);
+            assert!(!pairs.is_empty());
+            let mut found = false;
+            for [a, b] in pairs.as_slice() {
+                let lhs = rotate(&k1, *a, &p1);
+                let rhs = rotate(&k2, *b, &p2);
+                assert!((lhs - rhs).norm() < 1e-8, "{lhs} {rhs}");
+                found |= wrap(a - t1).abs() < 1e-6 && wrap(b - t2).abs() < 1e-6;
+            }
+            assert!(found);
+        }
+    }
+
+    #[test]
+    fn unreachable_and_degenerate_cases_do_not_produce_nan() {
+        let k = Vector3::z();
+        assert!(sp4(&Vector3::x(), &Vector3::x(), &k, 2.0).is_empty());
+        assert!(sp3(&Vector3::x(), &Vector3::new(5.0, 0.0, 0.0), &k, 1.0).is_empty());
+        let on_axis = sp1(&k, &k, &k);
+        assert!(on_axis.singular && on_axis.first() == 0.0);
+        let tangent = sp4(&Vector3::x(), &Vector3::x(), &k, 1.0);
+        assert!(tangent.singular && tangent.len() == 1);
+        assert!(line_sphere(&Vector3::new(2.0, 0.0, 0.0), &Vector3::y(), 1.0).is_empty());
+        assert!(sp2(&Vector3::x(), &Vector3::x(), &k, &k).is_empty());
+        for r in [
+            sp4(&Vector3::zeros(), &Vector3::zeros(), &k, 0.0),
+            sp1(&Vector3::zeros(), &Vector3::x(), &k),
+        ] {
+            assert!(r.as_slice().iter().all(|x| x.is_finite()));
+        }
+    }
+}
