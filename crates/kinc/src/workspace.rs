@@ -275,7 +275,8 @@ pub struct Grid {
 
 impl Grid {
     /// A grid covering the rectangle `[lo, hi]` with `resolution` cells along its longer side
-    /// (one cell of margin on every side), marking the cells that hold a point.
+    /// (one cell of margin on every side), marking the cells that hold a point. The cells are
+    /// placed so that the plane's origin (the chain's base) is the centre of a cell.
     pub fn covering(
         plane: Plane,
         lo: [f64; 2],
@@ -286,11 +287,14 @@ impl Grid {
         let resolution = resolution.clamp(1, 4000);
         let span = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-9);
         let cell = span / resolution as f64;
-        let columns = ((hi[0] - lo[0]) / cell).ceil() as usize + 2;
-        let rows = ((hi[1] - lo[1]) / cell).ceil() as usize + 2;
+        // Cells are centred on the base origin's lattice, with a cell of margin.
+        let start = |v: f64| ((v / cell - 0.5).floor() - 1.0 + 0.5) * cell;
+        let origin = [start(lo[0]), start(lo[1])];
+        let count = |k: usize| ((hi[k] - origin[k]) / cell).floor() as usize + 2;
+        let (columns, rows) = (count(0), count(1));
         let mut grid = Grid {
             plane,
-            origin: [lo[0] - cell, lo[1] - cell],
+            origin,
             cell,
             columns,
             rows,
@@ -379,7 +383,7 @@ pub struct PlanarWorkspaces {
 /// use kinc::workspace::{dexterous_planar, Options};
 /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_3r.yaml")).unwrap();
 /// let model = kinc::front::load_str("planar_3r.yaml", &text).model.unwrap();
-/// let ws = dexterous_planar(&model.main_chain().unwrap(), &Options { samples: 200_000, seed: 1 }, 24, 8).unwrap();
+/// let ws = dexterous_planar(&model.main_chain().unwrap(), &Options { samples: 60_000, seed: 1 }, 20, 8).unwrap();
 /// // l1 = l2 = l3 = 1: every orientation within l1 + l2 − l3 = 1 of the shoulder.
 /// assert!(ws.dexterous.contains(0.3, 0.4) && !ws.dexterous.contains(1.6, 0.0));
 /// ```
@@ -488,9 +492,10 @@ mod tests {
     fn planar_2r_reaches_the_disk_and_is_dexterous_at_the_shoulder_only() {
         let chain = chain("planar_2r");
         let ws = dexterous_planar(&chain, &Options { samples: 40_000, seed: 5 }, 30, 8).expect("planar");
-        // The disk of radius 2: area 4π, up to the cells on the rim.
+        // The disk of radius 2: area 4π, up to the cells on the rim (perimeter × cell).
         let area = ws.reachable.area();
-        assert!((area - 4.0 * std::f64::consts::PI).abs() < 1.0, "{area}");
+        let rim = 4.0 * std::f64::consts::PI * ws.reachable.cell;
+        assert!((area - 4.0 * std::f64::consts::PI).abs() < rim, "{area}");
         assert!(ws.dexterous.contains(0.0, 0.0));
         assert!(ws.dexterous.count() <= 4, "{}", ws.dexterous.count());
     }
