@@ -200,7 +200,11 @@ pub(crate) fn check_configuration(chain: &Chain, q: &[f64]) -> Result<(), Condit
     }
     if let Some(index) = q.iter().position(|v| !v.is_finite()) {
         return Err(ConditioningError::NotFinite {
-            what: format!("joint value {} (`{}`)", index + 1, chain.variables[index].name),
+            what: format!(
+                "joint value {} (`{}`)",
+                index + 1,
+                chain.variables[index].name
+            ),
         });
     }
     Ok(())
@@ -249,7 +253,10 @@ impl Conditioning {
     pub fn new(jacobian: &DMatrix<f64>) -> Result<Conditioning, ConditioningError> {
         let (m, n) = jacobian.shape();
         if m == 0 || n == 0 {
-            return Err(ConditioningError::Empty { rows: m, columns: n });
+            return Err(ConditioningError::Empty {
+                rows: m,
+                columns: n,
+            });
         }
         if jacobian.iter().any(|v| !v.is_finite()) {
             return Err(ConditioningError::NotFinite {

@@ -38,6 +38,7 @@ pub mod geom;
 pub mod ir;
 pub mod model;
 pub mod redundancy;
+pub mod svg;
 pub mod symbolic;
 pub mod valid;
 pub mod vision;

@@ -80,7 +80,10 @@ pub fn weighted_pseudoinverse(
     check_finite(j)?;
     let (m, n) = j.shape();
     if m > n {
-        return Err(RedundancyError::OverConstrained { rows: m, columns: n });
+        return Err(RedundancyError::OverConstrained {
+            rows: m,
+            columns: n,
+        });
     }
     if weights.shape() != (n, n) || weights.iter().any(|v| !v.is_finite()) {
         return Err(RedundancyError::BadWeights { columns: n });
@@ -234,7 +237,9 @@ pub enum RedundancyError {
     #[error("the input holds a value that is not a finite number")]
     NotFinite,
     /// More task rows than joint variables: no right pseudoinverse.
-    #[error("the Jacobian has {rows} rows and {columns} columns; a right pseudoinverse needs no more rows than columns")]
+    #[error(
+        "the Jacobian has {rows} rows and {columns} columns; a right pseudoinverse needs no more rows than columns"
+    )]
     OverConstrained {
         /// Rows.
         rows: usize,
@@ -261,7 +266,9 @@ pub enum RedundancyError {
         got: usize,
     },
     /// The chain is not redundant for the task at the starting configuration.
-    #[error("the chain is not redundant for the {task} task here ({columns} variables, rank {rank} of {rows} task rows)")]
+    #[error(
+        "the chain is not redundant for the {task} task here ({columns} variables, rank {rank} of {rows} task rows)"
+    )]
     NotRedundant {
         /// The task.
         task: Task,
@@ -481,7 +488,9 @@ mod tests {
     fn null_space_of_3r_is_the_seed_direction() {
         let chain = chain("planar_3r");
         let q = [0.4, 1.1, -0.7];
-        let j = Task::Planar.select(&eval::jacobian(&chain, &q)).expect("6 rows");
+        let j = Task::Planar
+            .select(&eval::jacobian(&chain, &q))
+            .expect("6 rows");
         let n = null_space(&j);
         assert_eq!(n.ncols(), 1);
         let (s2, s3, s23) = (q[1].sin(), q[2].sin(), (q[1] + q[2]).sin());
@@ -493,7 +502,9 @@ mod tests {
     fn projector_and_resolve() {
         let chain = chain("planar_3r");
         let q = [0.4, 1.1, -0.7];
-        let j = Task::Planar.select(&eval::jacobian(&chain, &q)).expect("6 rows");
+        let j = Task::Planar
+            .select(&eval::jacobian(&chain, &q))
+            .expect("6 rows");
         let p = null_space_projector(&j);
         assert!((&j * &p).norm() < 1e-12);
         assert!((&p * &p - &p).norm() < 1e-12);
@@ -513,7 +524,9 @@ mod tests {
             Err(RedundancyError::OverConstrained { .. })
         ));
         let chain = chain("planar_2r");
-        let j = Task::Planar.select(&eval::jacobian(&chain, &[0.2, 0.0])).expect("6 rows");
+        let j = Task::Planar
+            .select(&eval::jacobian(&chain, &[0.2, 0.0]))
+            .expect("6 rows");
         assert_eq!(right_pseudoinverse(&j), Err(RedundancyError::Singular));
         assert!(self_motion(&chain, &[0.2, 1.0], Task::Planar, Default::default()).is_err());
     }

@@ -191,10 +191,7 @@ impl CameraView {
     /// assert_eq!(p.u, 0.0); // straight ahead
     /// ```
     pub fn project(&self, point: &Vector3<f64>) -> Result<Pixel, VisionError> {
-        project(
-            self.camera.focal_length,
-            &self.pose.inverse().apply(point),
-        )
+        project(self.camera.focal_length, &self.pose.inverse().apply(point))
     }
 
     /// Whether a pixel falls on the image (`|u| ≤ width/2`, `|v| ≤ height/2`).
@@ -603,7 +600,10 @@ mod tests {
             ]);
             let l = CameraView::new(&m, "left_camera", "head", &q).expect("camera");
             let r = CameraView::new(&m, "right_camera", "head", &q).expect("camera");
-            let (ul, ur) = (l.project(&p).expect("in front"), r.project(&p).expect("in front"));
+            let (ul, ur) = (
+                l.project(&p).expect("in front"),
+                r.project(&p).expect("in front"),
+            );
             // γ = θ + φ.
             let gl = pans.0 + l.angles(ul).0;
             let gr = pans.1 + r.angles(ur).0;
@@ -641,14 +641,30 @@ mod tests {
 
     #[test]
     fn two_dimensional_cameras_triangulate_in_space() {
-        let a = CameraView::at("a", 500.0, 640.0, 480.0, Frame::xyz_rpy([0.0, 0.2, 0.1], [0.1, -0.2, -0.3]));
-        let b = CameraView::at("b", 400.0, 640.0, 480.0, Frame::xyz_rpy([0.1, -0.2, 0.0], [0.0, 0.1, 0.25]));
+        let a = CameraView::at(
+            "a",
+            500.0,
+            640.0,
+            480.0,
+            Frame::xyz_rpy([0.0, 0.2, 0.1], [0.1, -0.2, -0.3]),
+        );
+        let b = CameraView::at(
+            "b",
+            400.0,
+            640.0,
+            480.0,
+            Frame::xyz_rpy([0.1, -0.2, 0.0], [0.0, 0.1, 0.25]),
+        );
         let p = Vector3::new(1.5, 0.1, -0.05);
         let (pa, pb) = (a.project(&p).expect("front"), b.project(&p).expect("front"));
         let t = triangulate(&a, pa, &b, pb).expect("ok");
         assert!((t.point - p).norm() < 1e-12);
         let e = localizability(&a, pa, &b, pb, 0.5).expect("ok");
         assert_eq!(e.jacobian.shape(), (3, 4));
-        assert!(e.axes.iter().all(|axis| axis.length > 0.0 && axis.length.is_finite()));
+        assert!(
+            e.axes
+                .iter()
+                .all(|axis| axis.length > 0.0 && axis.length.is_finite())
+        );
     }
 }

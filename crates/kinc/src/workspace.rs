@@ -91,6 +91,43 @@ pub fn random_configuration(chain: &Chain, rng: &mut SplitMix64) -> Vec<f64> {
         .collect()
 }
 
+/// `count` configurations spread over the joint ranges, deterministic, for drawing a chain in
+/// a few typical postures: the first at the middle of every range, the others at varied
+/// fractions of each range.
+///
+/// ```
+/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+/// let model = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap();
+/// let poses = kinc::workspace::spread_configurations(&model.main_chain().unwrap(), 3);
+/// assert_eq!(poses[0], vec![0.0, 0.0]); // the middle of ±π
+/// assert_eq!(poses.len(), 3);
+/// ```
+pub fn spread_configurations(chain: &Chain, count: usize) -> Vec<Vec<f64>> {
+    const FRACTIONS: [[f64; 3]; 6] = [
+        [0.5, 0.5, 0.5],
+        [0.62, 0.72, 0.36],
+        [0.32, 0.2, 0.7],
+        [0.8, 0.6, 0.25],
+        [0.15, 0.85, 0.6],
+        [0.45, 0.35, 0.9],
+    ];
+    (0..count)
+        .map(|k| {
+            chain
+                .variables
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    let (lo, hi) = v.sample_range();
+                    let f = FRACTIONS[k % FRACTIONS.len()][i % 3];
+                    let q = lo + (hi - lo) * f;
+                    if q.abs() < 1e-12 { 0.0 } else { q }
+                })
+                .collect()
+        })
+        .collect()
+}
+
 /// How to sample a workspace.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
@@ -176,7 +213,9 @@ impl std::str::FromStr for Plane {
         Plane::ALL
             .into_iter()
             .find(|p| p.as_str() == s)
-            .ok_or_else(|| WorkspaceError::UnknownPlane { name: s.to_string() })
+            .ok_or_else(|| WorkspaceError::UnknownPlane {
+                name: s.to_string(),
+            })
     }
 }
 
@@ -452,7 +491,9 @@ pub enum WorkspaceError {
     #[error("at least one sample is needed")]
     NoSamples,
     /// The dexterous workspace was asked of a chain that is not planar.
-    #[error("chain {chain} is not planar (its joint axes are not all parallel to the base z axis); the dexterous workspace is computed for planar chains")]
+    #[error(
+        "chain {chain} is not planar (its joint axes are not all parallel to the base z axis); the dexterous workspace is computed for planar chains"
+    )]
     NotPlanar {
         /// The chain, as `base:tip`.
         chain: String,
@@ -491,7 +532,16 @@ mod tests {
     #[test]
     fn planar_2r_reaches_the_disk_and_is_dexterous_at_the_shoulder_only() {
         let chain = chain("planar_2r");
-        let ws = dexterous_planar(&chain, &Options { samples: 40_000, seed: 5 }, 30, 8).expect("planar");
+        let ws = dexterous_planar(
+            &chain,
+            &Options {
+                samples: 40_000,
+                seed: 5,
+            },
+            30,
+            8,
+        )
+        .expect("planar");
         // The disk of radius 2: area 4π, up to the cells on the rim (perimeter × cell).
         let area = ws.reachable.area();
         let rim = 4.0 * std::f64::consts::PI * ws.reachable.cell;
