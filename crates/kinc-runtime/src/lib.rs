@@ -42,6 +42,7 @@
 
 #![no_std]
 
+pub mod ik;
 pub mod subproblem;
 
 pub use nalgebra;

@@ -24,10 +24,73 @@ use nalgebra::Vector3;
 /// cosine is clamped to ±1.
 pub const TOLERANCE: f64 = 1e-9;
 
+/// One solution of a subproblem: an angle with its sine and cosine (so callers need no more
+/// trigonometry), or a length (with `sin = 0`, `cos = 1`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Root {
+    /// The angle (rad, in `(-π, π]`) or length (m).
+    pub value: f64,
+    /// `sin(value)` for an angle.
+    pub sin: f64,
+    /// `cos(value)` for an angle.
+    pub cos: f64,
+}
+
+impl Root {
+    /// An angle from its cosine and sine (not necessarily normalised).
+    #[inline]
+    pub fn from_cos_sin(c: f64, s: f64) -> Root {
+        let r = (c * c + s * s).sqrt();
+        if r > 0.0 {
+            Root {
+                value: s.atan2(c),
+                sin: s / r,
+                cos: c / r,
+            }
+        } else {
+            Root::ZERO
+        }
+    }
+
+    /// The angle `value`.
+    #[inline]
+    pub fn angle(value: f64) -> Root {
+        let (sin, cos) = value.sin_cos();
+        Root { value, sin, cos }
+    }
+
+    /// A length.
+    #[inline]
+    pub fn length(value: f64) -> Root {
+        Root {
+            value,
+            sin: 0.0,
+            cos: 1.0,
+        }
+    }
+
+    /// The zero angle.
+    pub const ZERO: Root = Root {
+        value: 0.0,
+        sin: 0.0,
+        cos: 1.0,
+    };
+
+    /// The negated angle.
+    #[inline]
+    pub fn neg(self) -> Root {
+        Root {
+            value: -self.value,
+            sin: -self.sin,
+            cos: self.cos,
+        }
+    }
+}
+
 /// Up to two solutions of a subproblem.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Roots {
-    values: [f64; 2],
+    values: [Root; 2],
     len: u8,
     /// The solution is degenerate, a double root, or least-squares within tolerance.
     pub singular: bool,
@@ -36,22 +99,24 @@ pub struct Roots {
 impl Roots {
     /// No solution.
     pub const NONE: Roots = Roots {
-        values: [0.0; 2],
+        values: [Root::ZERO; 2],
         len: 0,
         singular: false,
     };
 
     /// One solution.
-    pub fn one(value: f64, singular: bool) -> Roots {
+    #[inline]
+    pub fn one(value: Root, singular: bool) -> Roots {
         Roots {
-            values: [value, 0.0],
+            values: [value, Root::ZERO],
             len: 1,
             singular,
         }
     }
 
     /// Two solutions.
-    pub fn two(a: f64, b: f64) -> Roots {
+    #[inline]
+    pub fn two(a: Root, b: Root) -> Roots {
         Roots {
             values: [a, b],
             len: 2,
@@ -60,7 +125,7 @@ impl Roots {
     }
 
     /// The solutions.
-    pub fn as_slice(&self) -> &[f64] {
+    pub fn as_slice(&self) -> &[Root] {
         &self.values[..self.len as usize]
     }
 
@@ -74,9 +139,9 @@ impl Roots {
         self.len == 0
     }
 
-    /// The first solution (0 when there is none).
+    /// The first solution's value (0 when there is none).
     pub fn first(&self) -> f64 {
-        self.values[0]
+        self.values[0].value
     }
 }
 
@@ -116,9 +181,9 @@ pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
     let b = p2 - k * k.dot(p2);
     let scale = p1.norm().max(p2.norm()).max(f64::MIN_POSITIVE);
     if a.norm() <= TOLERANCE * scale || b.norm() <= TOLERANCE * scale {
-        return Roots::one(0.0, true);
+        return Roots::one(Root::ZERO, true);
     }
-    Roots::one(libm_atan2(k.dot(&a.cross(&b)), a.dot(&b)), false)
+    Roots::one(Root::from_cos_sin(a.dot(&b), k.dot(&a.cross(&b))), false)
 }
 
 /// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: zero, one (tangent, flagged singular) or two
@@ -135,26 +200,32 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
     let rhs = d - c_term;
     if r <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
         return if rhs.abs() <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
-            Roots::one(0.0, true)
+            Roots::one(Root::ZERO, true)
         } else {
             Roots::NONE
         };
     }
-    let phi = libm_atan2(b, a);
+    // A cos θ + B sin θ = r cos(θ − φ) with cos φ = A/r, sin φ = B/r.
+    let (cos_phi, sin_phi) = (a / r, b / r);
     let cosine = rhs / r;
     if cosine.abs() > 1.0 + TOLERANCE {
         return Roots::NONE;
     }
-    if cosine.abs() >= 1.0 - TOLERANCE * TOLERANCE {
-        let base = if cosine > 0.0 {
-            phi
-        } else {
-            phi + core::f64::consts::PI
-        };
-        return Roots::one(wrap(base), true);
+    if cosine.abs() >= 1.0 {
+        let sign = cosine.signum();
+        return Roots::one(Root::from_cos_sin(sign * cos_phi, sign * sin_phi), true);
     }
-    let delta = cosine.acos();
-    Roots::two(wrap(phi + delta), wrap(phi - delta))
+    let sine = (1.0 - cosine * cosine).sqrt();
+    // θ = φ ± δ with cos δ = cosine, sin δ = sine.
+    let plus = Root::from_cos_sin(
+        cos_phi * cosine - sin_phi * sine,
+        sin_phi * cosine + cos_phi * sine,
+    );
+    let minus = Root::from_cos_sin(
+        cos_phi * cosine + sin_phi * sine,
+        sin_phi * cosine - cos_phi * sine,
+    );
+    Roots::two(plus, minus)
 }
 
 /// Subproblem 3: `θ` with `‖R(k, θ)·p1 − p2‖ = d`.
@@ -165,11 +236,10 @@ pub fn sp3(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Ro
     sp4(p2, p1, k, rhs)
 }
 
-/// Subproblem 2: `(θ1, θ2)` with `R(k1, θ1)·p1 = R(k2, θ2)·p2`, for non-parallel axes: up to
-/// two pairs, returned as `([θ1, θ2], ...)` pairs in `first` and `second`.
+/// The solutions of subproblem 2: up to two `[θ1, θ2]` pairs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pairs {
-    values: [[f64; 2]; 2],
+    values: [[Root; 2]; 2],
     len: u8,
     /// The solution is degenerate, a double root, or least-squares within tolerance.
     pub singular: bool,
@@ -178,13 +248,13 @@ pub struct Pairs {
 impl Pairs {
     /// No solution.
     pub const NONE: Pairs = Pairs {
-        values: [[0.0; 2]; 2],
+        values: [[Root::ZERO; 2]; 2],
         len: 0,
         singular: false,
     };
 
     /// The solutions.
-    pub fn as_slice(&self) -> &[[f64; 2]] {
+    pub fn as_slice(&self) -> &[[Root; 2]] {
         &self.values[..self.len as usize]
     }
 
@@ -199,7 +269,7 @@ impl Pairs {
     }
 }
 
-/// Subproblem 2 (see [`Pairs`]). The axes must not be parallel; when they are, or when `p1` or
+/// Subproblem 2: `(θ1, θ2)` with `R(k1, θ1)·p1 = R(k2, θ2)·p2` (see [`Pairs`]). The axes must not be parallel; when they are, or when `p1` or
 /// `p2` lies on its axis, a representative is returned flagged singular.
 #[inline]
 pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3<f64>) -> Pairs {
@@ -222,15 +292,15 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
         return Pairs::NONE;
     }
     // The rotations taking p1 and p2 to the common image x.
-    let pair = |x: &Vector3<f64>| -> ([f64; 2], bool) {
+    let pair = |x: &Vector3<f64>| -> ([Root; 2], bool) {
         let t1 = sp1(p1, x, k1);
         let t2 = sp1(p2, x, k2);
-        ([t1.first(), t2.first()], t1.singular || t2.singular)
+        ([t1.values[0], t2.values[0]], t1.singular || t2.singular)
     };
     if gamma_sq <= tolerance {
         let (angles, _) = pair(&in_plane);
         return Pairs {
-            values: [angles, [0.0; 2]],
+            values: [angles, [Root::ZERO; 2]],
             len: 1,
             singular: true,
         };
@@ -255,15 +325,10 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
         return Roots::NONE;
     }
     if disc <= TOLERANCE * scale {
-        return Roots::one(-b, true);
+        return Roots::one(Root::length(-b), true);
     }
     let root = disc.sqrt();
-    Roots::two(-b + root, -b - root)
-}
-
-#[inline]
-fn libm_atan2(y: f64, x: f64) -> f64 {
-    y.atan2(x)
+    Roots::two(Root::length(-b + root), Root::length(-b - root))
 }
 
 #[cfg(test)]
@@ -310,14 +375,16 @@ mod tests {
                 roots
                     .as_slice()
                     .iter()
-                    .any(|t| wrap(t - theta).abs() < 1e-7)
+                    .any(|t| wrap(t.value - theta).abs() < 1e-7)
             );
             for t in roots.as_slice() {
-                assert!((h.dot(&rotate(&k, *t, &p)) - d).abs() < 1e-9);
+                assert!((h.dot(&rotate(&k, t.value, &p)) - d).abs() < 1e-9);
+                assert!((t.sin - t.value.sin()).abs() < 1e-12);
+                assert!((t.cos - t.value.cos()).abs() < 1e-12);
             }
             let dist = (rotate(&k, theta, &p) - h).norm();
             for t in sp3(&p, &h, &k, dist).as_slice() {
-                assert!(((rotate(&k, *t, &p) - h).norm() - dist).abs() < 1e-9);
+                assert!(((rotate(&k, t.value, &p) - h).norm() - dist).abs() < 1e-9);
             }
         }
     }
@@ -333,10 +400,10 @@ mod tests {
             assert!(!pairs.is_empty());
             let mut found = false;
             for [a, b] in pairs.as_slice() {
-                let lhs = rotate(&k1, *a, &p1);
-                let rhs = rotate(&k2, *b, &p2);
+                let lhs = rotate(&k1, a.value, &p1);
+                let rhs = rotate(&k2, b.value, &p2);
                 assert!((lhs - rhs).norm() < 1e-8, "{lhs} {rhs}");
-                found |= wrap(a - t1).abs() < 1e-6 && wrap(b - t2).abs() < 1e-6;
+                found |= wrap(a.value - t1).abs() < 1e-6 && wrap(b.value - t2).abs() < 1e-6;
             }
             assert!(found);
         }
@@ -357,7 +424,11 @@ mod tests {
             sp4(&Vector3::zeros(), &Vector3::zeros(), &k, 0.0),
             sp1(&Vector3::zeros(), &Vector3::x(), &k),
         ] {
-            assert!(r.as_slice().iter().all(|x| x.is_finite()));
+            assert!(
+                r.as_slice()
+                    .iter()
+                    .all(|x| x.value.is_finite() && x.sin.is_finite())
+            );
         }
     }
 }
