@@ -358,22 +358,22 @@ where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    for i in 0..N {
+    for (i, value) in q.iter_mut().enumerate() {
         let (lo, hi) = (model.lower[i], model.upper[i]);
         let candidates: &[f64] = if model.revolute[i] {
-            q[i] = wrap(q[i]);
+            *value = wrap(*value);
             &[0.0, -TAU, TAU, -2.0 * TAU, 2.0 * TAU]
         } else {
             &[0.0]
         };
         let Some(v) = candidates
             .iter()
-            .map(|shift| clamp_slack(q[i] + shift, lo, hi))
+            .map(|shift| clamp_slack(*value + shift, lo, hi))
             .find(|v| *v >= lo && *v <= hi)
         else {
             return false;
         };
-        q[i] = v;
+        *value = v;
     }
     true
 }

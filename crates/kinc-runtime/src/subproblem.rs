@@ -75,10 +75,14 @@ impl Root {
         sin: 0.0,
         cos: 1.0,
     };
+}
+
+impl core::ops::Neg for Root {
+    type Output = Root;
 
     /// The negated angle.
     #[inline]
-    pub fn neg(self) -> Root {
+    fn neg(self) -> Root {
         Root {
             value: -self.value,
             sin: -self.sin,
