@@ -7,8 +7,12 @@
 //!
 //! Exit status: 0 on success, 1 when a robot file has an error, 2 on a usage error.
 
+mod analyze;
+mod args;
+mod ellipsoids;
 mod info;
 mod validate;
+mod workspace;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
@@ -52,6 +56,13 @@ enum Command {
     },
     /// Print the JSON Schema of kinc's YAML robot format.
     Schema,
+    /// Kinematic conditioning at a configuration: JJᵀ eigen-axes, manipulability, condition
+    /// number, ellipsoids, null space and frame poses.
+    Analyze(analyze::Args),
+    /// Sample the reachable (and, for planar chains, dexterous) workspace; draw it as SVG.
+    Workspace(workspace::Args),
+    /// Velocity and force ellipsoids at one or more configurations; draw them as SVG.
+    Ellipsoids(ellipsoids::Args),
 }
 
 fn main() -> ExitCode {
@@ -63,6 +74,9 @@ fn main() -> ExitCode {
             print!("{}", kinc::front::yaml::json_schema());
             Ok(())
         }
+        Command::Analyze(a) => analyze::run(&a),
+        Command::Workspace(a) => workspace::run(&a),
+        Command::Ellipsoids(a) => ellipsoids::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -409,13 +409,9 @@ pub fn draw_robot(doc: &mut Document, view: &View, chain: &Chain, q: &[f64], col
         }
     }
     let (bx, by) = points[0];
-    doc.rect(
-        bx - 6.0,
-        by - 6.0,
-        12.0,
-        12.0,
-        "fill=\"#333\" fill-opacity=\"0.25\" stroke=\"#333\"",
-    );
+    let base = "stroke=\"#222\" stroke-width=\"1.6\" class=\"base\"";
+    doc.line(bx - 7.0, by, bx + 7.0, by, base);
+    doc.line(bx, by - 7.0, bx, by + 7.0, base);
 }
 
 fn legend(doc: &mut Document, x: f64, y: f64, entries: &[(String, String)]) {
@@ -669,25 +665,28 @@ pub fn ellipsoid_figure(picture: &EllipsoidPicture<'_>) -> Result<String, Figure
         hi = [1.0, 1.0];
     }
     let size = (hi[0] - lo[0]).max(hi[1] - lo[1]).max(0.2);
-    // Each panel's largest finite semi-axis is drawn 0.3 of the robot's size.
-    let largest = |force: bool| {
+    // Each panel is scaled so that its roundest-on-average ellipse (largest geometric mean
+    // of the semi-axes) is drawn about a fifth of the robot's size; near-singular ellipses
+    // then run long, as they are.
+    let mean_radius = |force: bool| {
         robots
             .iter()
-            .flat_map(|(c, _)| {
-                if force {
+            .map(|(c, _)| {
+                let axes = if force {
                     c.force_ellipsoid()
                 } else {
                     c.velocity_ellipsoid()
-                }
+                };
+                let e = shadow(&axes, picture.task, plane, f64::MAX.sqrt());
+                (e.major * e.minor).sqrt()
             })
-            .map(|a| a.length)
             .filter(|l| l.is_finite())
             .fold(0.0, f64::max)
     };
     let scale_for = |force: bool| {
-        let l = largest(force);
+        let l = mean_radius(force);
         if l > 0.0 {
-            round_scale(0.3 * size / l)
+            round_scale(0.22 * size / l)
         } else {
             1.0
         }
@@ -770,14 +769,14 @@ pub fn ellipsoid_figure(picture: &EllipsoidPicture<'_>) -> Result<String, Figure
     entries.push((
         "fill=\"none\"".into(),
         format!(
-            "velocity: 1 m drawn = {} m/s per rad/s of joint speed (axes √λ)",
+            "velocity ellipses: 1 m on the plot = {} m/s for unit joint speed (semi-axes √λ)",
             short(1.0 / scales[0])
         ),
     ));
     entries.push((
         "fill=\"none\"".into(),
         format!(
-            "force: 1 m drawn = {} N per N·m of joint torque (axes 1/√λ)",
+            "force ellipses: 1 m on the plot = {} N for unit joint torque (semi-axes 1/√λ)",
             short(1.0 / scales[1])
         ),
     ));

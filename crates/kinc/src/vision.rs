@@ -257,7 +257,7 @@ pub fn closest_approach(a: &Ray, b: &Ray) -> Result<Triangulation, VisionError> 
     let d = a.direction.dot(&w0);
     let e = b.direction.dot(&w0);
     let denominator = 1.0 - bb * bb;
-    if !(denominator > 1e-14) {
+    if denominator.is_nan() || denominator <= 1e-14 {
         return Err(VisionError::Parallel);
     }
     let ta = (bb * e - d) / denominator;
@@ -476,7 +476,7 @@ pub mod planar {
     /// ```
     pub fn triangulate(d: f64, gamma_l: f64, gamma_r: f64) -> Result<Vector2<f64>, VisionError> {
         let s = (gamma_r - gamma_l).sin();
-        if !(s.abs() > 1e-14) {
+        if s.is_nan() || s.abs() <= 1e-14 {
             return Err(VisionError::Parallel);
         }
         let range_l = 2.0 * d * gamma_r.cos() / s;
@@ -497,7 +497,7 @@ pub mod planar {
     /// ```
     pub fn range_from_disparity(d: f64, f: f64, u_l: f64, u_r: f64) -> Result<f64, VisionError> {
         let disparity = u_l - u_r;
-        if !(disparity > 0.0) {
+        if disparity.is_nan() || disparity <= 0.0 {
             return Err(VisionError::Parallel);
         }
         Ok(2.0 * d * f / disparity)
@@ -517,7 +517,7 @@ pub mod planar {
         gamma_r: f64,
     ) -> Result<Matrix2<f64>, VisionError> {
         let s = (gamma_r - gamma_l).sin();
-        if !(s.abs() > 1e-14) {
+        if s.is_nan() || s.abs() <= 1e-14 {
             return Err(VisionError::Parallel);
         }
         let (sl, cl) = gamma_l.sin_cos();
@@ -632,7 +632,7 @@ mod tests {
             Err(VisionError::BehindCameras)
         );
         assert!(planar::triangulate(0.08, 0.1, 0.1).is_err());
-        let err = CameraView::new(&m, "left_eye", "head", &HashMap::new()).unwrap_err();
+        let err = CameraView::new(&m, "left_eye", "head", &HashMap::new()).expect_err("not a camera");
         assert_eq!(
             err.to_string(),
             "`left_eye` is not a camera of this robot (cameras: left_camera, right_camera)"

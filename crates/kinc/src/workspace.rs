@@ -378,6 +378,35 @@ impl Grid {
         ]
     }
 
+    /// Fills the empty cells whose four edge neighbours are all occupied: pinholes left by
+    /// random sampling, smaller than the grid resolves. Returns how many were filled.
+    ///
+    /// ```
+    /// use kinc::workspace::{Grid, Plane};
+    /// let ring = [[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]];
+    /// let mut grid = Grid::covering(Plane::Xy, [-1.0, -1.0], [1.0, 1.0], 2, ring.into_iter());
+    /// assert!(!grid.contains(0.0, 0.0));
+    /// assert_eq!(grid.fill_pinholes(), 1);
+    /// assert!(grid.contains(0.0, 0.0));
+    /// ```
+    pub fn fill_pinholes(&mut self) -> usize {
+        let (w, h) = (self.columns, self.rows);
+        let holes: Vec<usize> = (1..h.saturating_sub(1))
+            .flat_map(|r| (1..w.saturating_sub(1)).map(move |c| r * w + c))
+            .filter(|&i| {
+                !self.occupied[i]
+                    && self.occupied[i - 1]
+                    && self.occupied[i + 1]
+                    && self.occupied[i - w]
+                    && self.occupied[i + w]
+            })
+            .collect();
+        for &i in &holes {
+            self.occupied[i] = true;
+        }
+        holes.len()
+    }
+
     /// Occupied cells merged into horizontal runs `(row, first column, last column)`: the
     /// compact form a picture draws.
     pub fn runs(&self) -> Vec<(usize, usize, usize)> {

@@ -1,0 +1,140 @@
+//! `kinc workspace FILE [--chain B:T] [--svg OUT]`: the reachable workspace by sampling, and
+//! the dexterous workspace of planar chains (seed chapter, Section 4.4.1, Figure 4.8).
+
+use crate::{Failure, Format, args};
+use kinc::svg::{self, WorkspacePicture};
+use kinc::workspace::{self, Options, Plane};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// `kinc workspace` arguments.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// A robot file (URDF or kinc YAML).
+    pub file: PathBuf,
+    /// The chain, as BASE:TIP [default: the robot's default chain, or root to its only leaf].
+    #[arg(long, value_name = "BASE:TIP")]
+    pub chain: Option<String>,
+    /// Write the picture (SVG) here.
+    #[arg(long, value_name = "OUT")]
+    pub svg: Option<PathBuf>,
+    /// Number of configurations sampled within the joint limits.
+    #[arg(long, default_value_t = 200_000, value_parser = clap::value_parser!(u64).range(1..=50_000_000))]
+    pub samples: u64,
+    /// Seed of the sampler (the same seed gives the same workspace).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Plane of the base frame to project onto: xy, xz or yz [default: xy for planar chains,
+    /// xz (side view) otherwise].
+    #[arg(long)]
+    pub plane: Option<Plane>,
+    /// Grid cells across the reachable workspace.
+    #[arg(long, default_value_t = 150, value_parser = clap::value_parser!(u64).range(4..=2000))]
+    pub resolution: u64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+}
+
+/// Samples, summarises, and draws when asked.
+pub fn run(request: &Args) -> Result<(), Failure> {
+    let model = crate::load_model(&request.file)?;
+    let chain = args::chain(&model, request.chain.as_deref())?;
+    let options = Options {
+        samples: request.samples as usize,
+        seed: request.seed,
+    };
+    let ws = workspace::reachable(&chain, &options).map_err(|e| Failure::Usage(e.to_string()))?;
+    let plane = request.plane.unwrap_or_else(|| Plane::default_for(&chain));
+    let mut grid = ws.grid(plane, request.resolution as usize);
+    grid.fill_pinholes();
+    let planar = kinc::conditioning::is_planar(&chain) && plane == Plane::Xy;
+    // Dexterity needs many samples per cell: a coarser grid than the reachable one.
+    let dexterous = if planar {
+        let cells = (request.resolution as usize / 4).max(8);
+        Some(
+            workspace::dexterous_planar(&chain, &options, cells, 12)
+                .map_err(|e| Failure::Usage(e.to_string()))?
+                .dexterous,
+        )
+    } else {
+        None
+    };
+    if let Some(path) = &request.svg {
+        let poses = workspace::spread_configurations(&chain, 3);
+        let picture = svg::workspace_figure(&WorkspacePicture {
+            title: format!(
+                "{} {}: workspace ({} samples)",
+                model.name(),
+                chain.label(),
+                ws.points.len()
+            ),
+            chain: &chain,
+            reachable: &grid,
+            dexterous: dexterous.as_ref(),
+            poses: &poses,
+        });
+        args::write(path, &picture)?;
+    }
+    let report = json!({
+        "robot": model.name(),
+        "chain": chain.label(),
+        "samples": ws.points.len(),
+        "seed": request.seed,
+        "min": args::json_list(ws.min.iter().copied()),
+        "max": args::json_list(ws.max.iter().copied()),
+        "reach": args::json(ws.reach()),
+        "plane": plane.as_str(),
+        "cell": args::json(grid.cell),
+        "reachable_area": args::json(grid.area()),
+        "dexterous": dexterous.as_ref().map(|d| json!({
+            "cells": d.count(),
+            "cell": args::json(d.cell),
+            "area": args::json(d.area()),
+        })),
+        "svg": request.svg.as_ref().map(|p| p.display().to_string()),
+    });
+    match request.format {
+        Format::Json => println!(
+            "{}",
+            serde_json::to_string_pretty(&report).unwrap_or_default()
+        ),
+        Format::Text => {
+            println!("robot      {}", model.name());
+            println!("chain      {} ({} DOF)", chain.label(), chain.dof());
+            println!("samples    {} (seed {})", ws.points.len(), request.seed);
+            println!(
+                "bounds     x [{}, {}]  y [{}, {}]  z [{}, {}] m",
+                args::text(ws.min.x),
+                args::text(ws.max.x),
+                args::text(ws.min.y),
+                args::text(ws.max.y),
+                args::text(ws.min.z),
+                args::text(ws.max.z)
+            );
+            println!(
+                "reach      {} m from the base origin",
+                args::text(ws.reach())
+            );
+            println!(
+                "reachable  {} m² in the {} plane ({} m cells)",
+                args::text(grid.area()),
+                plane.as_str(),
+                args::text(grid.cell)
+            );
+            if let Some(d) = &dexterous {
+                println!(
+                    "dexterous  {} m² ({} cell{} of {} m reach every orientation)",
+                    args::text(d.area()),
+                    d.count(),
+                    if d.count() == 1 { "" } else { "s" },
+                    args::text(d.cell)
+                );
+            }
+            if let Some(path) = &request.svg {
+                println!("wrote      {}", path.display());
+            }
+        }
+    }
+    Ok(())
+}
