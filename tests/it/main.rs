@@ -1,5 +1,6 @@
 //! kinc's integration tests, compiled as one test binary.
 mod generated;
 mod robots;
+mod seed;
 mod snapshots;
 mod urdf_real;

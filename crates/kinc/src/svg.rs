@@ -36,8 +36,11 @@ pub const PALETTE: [&str; 6] = [
     "#1f5fa8", "#c0392b", "#2e8b57", "#8e44ad", "#d68910", "#5d6d7e",
 ];
 
-/// A number as SVG wants it: at most two decimals, no `-0`.
+/// A number as SVG wants it: at most two decimals, no `-0`, `0` for what is not finite.
 fn n(x: f64) -> String {
+    if !x.is_finite() {
+        return "0".into();
+    }
     let s = format!("{:.2}", x + 0.0);
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" || s.is_empty() {
@@ -593,7 +596,8 @@ pub fn shadow(
     let (ia, ib) = (pick(a), pick(b));
     let mut shape: Matrix2<f64> = Matrix2::zeros();
     for axis in axes {
-        let l = axis.length.min(cap);
+        // Unbounded axes are kept large but finite, so the shape has no `∞ · 0`.
+        let l = axis.length.min(cap).min(1e100);
         let e = [
             ia.map_or(0.0, |i| axis.direction[i]),
             ib.map_or(0.0, |i| axis.direction[i]),
@@ -677,10 +681,10 @@ pub fn ellipsoid_figure(picture: &EllipsoidPicture<'_>) -> Result<String, Figure
                 } else {
                     c.velocity_ellipsoid()
                 };
-                let e = shadow(&axes, picture.task, plane, f64::MAX.sqrt());
+                let e = shadow(&axes, picture.task, plane, f64::INFINITY);
                 (e.major * e.minor).sqrt()
             })
-            .filter(|l| l.is_finite())
+            .filter(|l| *l < 1e40)
             .fold(0.0, f64::max)
     };
     let scale_for = |force: bool| {

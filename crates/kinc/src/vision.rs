@@ -80,11 +80,12 @@ pub fn project(focal_length: f64, point: &Vector3<f64>) -> Result<Pixel, VisionE
 }
 
 /// The angular error bound of an image feature accurate to `pixels` (Section 4.7.3):
-/// `k = atan(pixels / f)`. Roger's eyes (`f = 64`) at one pixel give `0.01562379` rad.
+/// `k = atan(pixels / f)`. Roger's eyes (`f = 64`) at one pixel give `0.0156237` rad (the seed
+/// prints `0.01562379`; `atan(1/64)` is `0.01562373`).
 ///
 /// ```
 /// let k = kinc::vision::pixel_error_bound(64.0, 1.0);
-/// assert!((k - 0.01562379).abs() < 5e-9);
+/// assert!((k - 0.0156237286).abs() < 1e-10);
 /// ```
 pub fn pixel_error_bound(focal_length: f64, pixels: f64) -> f64 {
     (pixels / focal_length).atan()
@@ -389,7 +390,7 @@ pub struct Localizability {
 /// let r = CameraView::at("r", 64.0, 128.0, 1.0, Frame::translation([0.0, -0.08, 0.0].into()));
 /// let p = nalgebra::Vector3::new(1.0, 0.0, 0.0);
 /// let e = localizability(&l, l.project(&p).unwrap(), &r, r.project(&p).unwrap(), 1.0).unwrap();
-/// assert!((e.k - 0.01562379).abs() < 5e-9);
+/// assert!((e.k - (1.0f64 / 64.0).atan()).abs() < 1e-15);
 /// assert!(e.axes[0].direction[0].abs() > 0.99); // the long axis is the range
 /// ```
 pub fn localizability(
@@ -632,7 +633,8 @@ mod tests {
             Err(VisionError::BehindCameras)
         );
         assert!(planar::triangulate(0.08, 0.1, 0.1).is_err());
-        let err = CameraView::new(&m, "left_eye", "head", &HashMap::new()).expect_err("not a camera");
+        let err =
+            CameraView::new(&m, "left_eye", "head", &HashMap::new()).expect_err("not a camera");
         assert_eq!(
             err.to_string(),
             "`left_eye` is not a camera of this robot (cameras: left_camera, right_camera)"

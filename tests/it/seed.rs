@@ -1,0 +1,473 @@
+//! The seed chapter's worked figures ("Kinematic Systems", Sections 4.3–4.8 and the exercises),
+//! reproduced with kinc's analysis modules; and the analysis commands' library calls on every
+//! shipped robot.
+
+use kinc::chain::Chain;
+use kinc::conditioning::{Conditioning, Task, encoder_tick};
+use kinc::model::Model;
+use kinc::redundancy::{self, SelfMotionEnd, SelfMotionOptions};
+use kinc::svg::{self, EllipsoidPicture, WorkspacePicture};
+use kinc::vision::{self, CameraView, planar};
+use kinc::workspace::{self, Options, Plane};
+use kinc::{eval, geom::Frame};
+use kinc_tests::{random_configuration, rng, robot_files, workspace_root};
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use rand::RngExt;
+use std::collections::HashMap;
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
+
+fn model(name: &str) -> Model {
+    let path = workspace_root().join("robots").join(format!("{name}.yaml"));
+    let loaded = kinc::front::load(&path);
+    assert!(!loaded.has_errors(), "{}", loaded.render(false));
+    loaded.model.expect("valid robot")
+}
+
+fn chain(name: &str) -> Chain {
+    model(name).main_chain().expect("main chain")
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+/// Exercise 3 (a) and (b): the world, A, B, camera and fingertip frames as a robot file.
+const EXERCISE_3: &str = r#"
+name: exercise_3
+links: [world]
+frames:
+  - {name: A, link: world, origin: {xyz: [-3, 4, 0]}}
+  - {name: B, link: world, origin: {xyz: [3, 4, 0]}}
+  - {name: fing, link: world, origin: {xyz: [5, 1, 0]}}
+cameras:
+  # W_T_cam = [[1, 0, 0, 4], [0, 0, -1, 4], [0, 1, 0, 0]]: a quarter turn about x.
+  - {name: cam, link: world, origin: {xyz: [4, 4, 0], rpy: [pi/2, 0, 0]}, focal_length: 64, width: 128, height: 128}
+"#;
+
+#[test]
+fn exercise_3_transforms() {
+    let loaded = kinc::front::load_str("exercise_3.yaml", EXERCISE_3);
+    assert!(!loaded.has_errors(), "{}", loaded.render(false));
+    let model = loaded.model.expect("valid");
+    let none = HashMap::new();
+    // W_T_cam as the exercise gives it.
+    let w_t_cam = eval::transform(&model, "world", "cam", &none).expect("frames");
+    let expected = Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0);
+    assert_eq!(w_t_cam.rotation, expected);
+
+    // (a) A_T_B = (W_T_A)⁻¹ W_T_B: a pure translation of 6 along x.
+    let a_t_b = eval::transform(&model, "A", "B", &none).expect("frames");
+    assert!(a_t_b.max_difference(&Frame::translation(Vector3::new(6.0, 0.0, 0.0))) < 1e-15);
+    // r_B = (-1, 1.5, 0) is r_A = (5, 1.5, 0).
+    let r_b = Vector3::new(-1.0, 1.5, 0.0);
+    let r_a = vision::locate(&model, &r_b, "B", "A", &none).expect("frames");
+    assert!((r_a - Vector3::new(5.0, 1.5, 0.0)).norm() < 1e-15, "{r_a}");
+
+    // (b) cam_T_fing = (W_T_cam)⁻¹ W_T_fing.
+    let cam_t_fing = eval::transform(&model, "cam", "fing", &none).expect("frames");
+    let expected = Frame::new(
+        Matrix3::new(1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0),
+        Vector3::new(1.0, 0.0, 3.0),
+    );
+    assert!(
+        cam_t_fing.max_difference(&expected) < 1e-15,
+        "{cam_t_fing:?}"
+    );
+    // The fingertip in camera coordinates: (1, 0, 3).
+    let tip = vision::locate(&model, &Vector3::zeros(), "fing", "cam", &none).expect("frames");
+    assert!((tip - Vector3::new(1.0, 0.0, 3.0)).norm() < 1e-15);
+    // It is 1 m in front of the pinhole and 3 m "up" the image: v = -f·z/x = -192 px, off the
+    // 128-pixel image.
+    let view = CameraView::new(&model, "cam", "world", &none).expect("camera");
+    let pixel = view.project(&w_t_cam.apply(&tip)).expect("in front");
+    assert!(close(pixel.u, 0.0, 1e-12) && close(pixel.v, -192.0, 1e-12));
+    assert!(!view.sees(pixel));
+}
+
+#[test]
+fn exercise_5_planar_2r_eigenvalues_torques_and_inverse() {
+    let chain = chain("planar_2r");
+    // JJᵀ at θ = (π/4, π/2), l1 = l2 = 1: eigenvalues (3 ± √5)/2.
+    let q = [FRAC_PI_4, FRAC_PI_2];
+    let c = Conditioning::at(&chain, &q, Task::default_for(&chain)).expect("ok");
+    assert_eq!(c.rows(), 2, "planar chains default to the planar task");
+    let s5 = 5f64.sqrt();
+    assert!(close(c.eigenvalues[0], (3.0 + s5) / 2.0, 1e-12)); // 2.618034
+    assert!(close(c.eigenvalues[1], (3.0 - s5) / 2.0, 1e-12)); // 0.381966
+    // JJᵀ = [[5/2, 1/2], [1/2, 1/2]]; its major eigenvector is (1, √5 − 2) normalised.
+    let major = DVector::from_vec(vec![1.0, s5 - 2.0]).normalize();
+    assert!((c.eigenvectors.column(0) - &major).norm() < 1e-12);
+    assert!(close(c.manipulability(), 1.0, 1e-12)); // l1 l2 sin θ2, Eq. 4.18
+
+    let mut r = rng(405);
+    for _ in 0..50 {
+        let q = random_configuration(&chain, &mut r);
+        let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
+        let (s2, s12) = (q[1].sin(), (q[0] + q[1]).sin());
+        let c = Conditioning::at(&chain, &q, Task::Planar).expect("ok");
+        // 5(a)ii: τ for 1 N in -y is -(row y of J) = (-(l1c1 + l2c12), -l2c12).
+        let tau = c.joint_torques(&[0.0, -1.0]).expect("two rows");
+        assert!(close(tau[0], -(c1 + c12), 1e-12) && close(tau[1], -c12, 1e-12));
+        // 5(a)i and Eq. 4.19: θ̇ = J⁻¹[1, 0]ᵀ = [l2c12, -l1c1 - l2c12] / (l1 l2 s2).
+        if s2.abs() > 0.05 {
+            let inverse = redundancy::right_pseudoinverse(&c.jacobian).expect("regular");
+            let qdot = inverse * DVector::from_vec(vec![1.0, 0.0]);
+            assert!(close(qdot[0], c12 / s2, 1e-9) && close(qdot[1], -(c1 + c12) / s2, 1e-9));
+        }
+        assert!(close(c.manipulability(), s2.abs(), 1e-12));
+        assert!(s12.is_finite());
+    }
+}
+
+#[test]
+fn eight_bit_encoder_resolution() {
+    // Section 4.7.2: 2π/2⁸ rad per tick, mapped to √λᵢ · 2π/256 m along the eigenvectors.
+    let tick = encoder_tick(8);
+    assert!(close(tick, 2.0 * PI / 256.0, 1e-18));
+    let c =
+        Conditioning::at(&chain("planar_2r"), &[FRAC_PI_4, FRAC_PI_2], Task::Planar).expect("ok");
+    let res = c.encoder_resolution(tick);
+    let s5 = 5f64.sqrt();
+    assert!(close(
+        res[0].length,
+        ((3.0 + s5) / 2.0).sqrt() * tick,
+        1e-15
+    )); // 0.039713 m
+    assert!(close(
+        res[1].length,
+        ((3.0 - s5) / 2.0).sqrt() * tick,
+        1e-15
+    )); // 0.015169 m
+}
+
+#[test]
+fn velocity_ellipse_picture_matches_exercise_5() {
+    let chain = chain("planar_2r");
+    let poses = [vec![FRAC_PI_4, FRAC_PI_2]];
+    let text = svg::ellipsoid_figure(&EllipsoidPicture {
+        title: "exercise 5".into(),
+        chain: &chain,
+        task: Task::Planar,
+        plane: Plane::Xy,
+        poses: &poses,
+    })
+    .expect("figure");
+    let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+    let velocity = doc
+        .descendants()
+        .find(|n| n.has_tag_name("ellipse") && n.attribute("class") == Some("velocity"))
+        .expect("a velocity ellipse");
+    let number = |name: &str| -> f64 {
+        velocity
+            .attribute(name)
+            .and_then(|v| v.parse().ok())
+            .expect("numeric attribute")
+    };
+    // Semi-axes in the ratio √λ1 : √λ2 = 1.618 : 0.618, the major axis (1, √5 − 2) at
+    // atan(√5 − 2) = 13.28° above x (SVG turns clockwise, so -13.28).
+    let ratio = number("rx") / number("ry");
+    assert!(close(ratio, 2.618034, 0.02), "{ratio}");
+    let transform = velocity.attribute("transform").expect("rotation");
+    let angle: f64 = transform
+        .trim_start_matches("rotate(")
+        .split(' ')
+        .next()
+        .and_then(|a| a.parse().ok())
+        .expect("angle");
+    assert!(
+        close(angle, -(5f64.sqrt() - 2.0).atan().to_degrees(), 0.01),
+        "{angle}"
+    );
+}
+
+#[test]
+fn three_r_null_space_is_equation_4_27() {
+    let chain = chain("planar_3r");
+    let mut r = rng(427);
+    for _ in 0..100 {
+        let q = random_configuration(&chain, &mut r);
+        let j = Task::Planar
+            .select(&eval::jacobian(&chain, &q))
+            .expect("6 rows");
+        let null = redundancy::null_space(&j);
+        let (s2, s3, s23) = (q[1].sin(), q[2].sin(), (q[1] + q[2]).sin());
+        // Eq. 4.27 with l1 = l2 = l3 = 1.
+        let seed = DVector::from_vec(vec![s3, -s3 - s23, s2 + s23]);
+        if seed.norm() < 1e-3 {
+            continue; // a singular configuration: the formula vanishes
+        }
+        assert_eq!(null.ncols(), 1);
+        let cosine = null.column(0).dot(&seed.normalize());
+        assert!(close(cosine.abs(), 1.0, 1e-10), "{q:?}: {cosine}");
+        assert!((&j * &seed).norm() < 1e-12);
+    }
+}
+
+#[test]
+fn three_r_self_motion_manifold_of_figure_4_25() {
+    // Figure 4.25: l1 = l2 = l3 = 1 with the endpoint fixed at (-1, √2). Start from the
+    // configuration whose last link points straight up (φ = π/2), by planar 2R inverse
+    // kinematics of the wrist (Eqs. 4.6–4.11).
+    let chain = chain("planar_3r");
+    let target = (-1.0, 2f64.sqrt());
+    let phi = FRAC_PI_2;
+    let (wx, wy) = (target.0 - phi.cos(), target.1 - phi.sin());
+    let c2: f64 = (wx * wx + wy * wy - 2.0) / 2.0;
+    let t2 = c2.acos();
+    let t1 = wy.atan2(wx) - t2.sin().atan2(1.0 + c2);
+    let q0 = [t1, t2, phi - t1 - t2];
+    let tip = eval::fk(&chain, &q0).translation;
+    assert!(close(tip.x, target.0, 1e-12) && close(tip.y, target.1, 1e-12));
+
+    let path = redundancy::self_motion(&chain, &q0, Task::Planar, SelfMotionOptions::default())
+        .expect("redundant");
+    assert_eq!(path.end, SelfMotionEnd::Closed);
+    assert!(path.configurations.len() > 100);
+    assert!(path.max_error < 1e-9);
+    let mut orientations = Vec::new();
+    for q in &path.configurations {
+        let p = eval::fk(&chain, q).translation;
+        assert!(close(p.x, target.0, 1e-9) && close(p.y, target.1, 1e-9));
+        orientations.push(q.iter().sum::<f64>());
+    }
+    // The wrist stays within l1 + l2 = 2 of the shoulder, so the last link sweeps the arc of
+    // orientations where |target − (cos φ, sin φ)| ≤ 2, and the loop covers it back and forth.
+    let (lo, hi) = orientations
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &o| {
+            (a.min(o), b.max(o))
+        });
+    let reachable = |o: f64| (target.0 - o.cos()).hypot(target.1 - o.sin()) <= 2.0 + 1e-9;
+    assert!(reachable(lo) && reachable(hi));
+    assert!(!reachable(lo - 0.05) && !reachable(hi + 0.05), "{lo} {hi}");
+}
+
+#[test]
+fn roger_pixel_error_bound() {
+    // Section 4.7.3: f = 64 px, 1-pixel features: k = atan(1/64), printed as 0.01562379 rad.
+    // The seed's last digit is off: atan(1/64) = 1/64 − 1/(3·64³) + … = 0.0156237286; the two
+    // agree to 7 decimals (6e-8 apart).
+    let model = model("roger");
+    let f = model.robot().cameras[0].focal_length;
+    let k = vision::pixel_error_bound(f, 1.0);
+    assert!(close(k, 0.01562379, 1e-7), "{k}");
+    assert_eq!(format!("{k:.7}"), "0.0156237");
+    let series = 1.0 / 64.0 - 1.0 / (3.0 * 64f64.powi(3)) + 1.0 / (5.0 * 64f64.powi(5));
+    assert!(close(k, series, 1e-13));
+}
+
+#[test]
+fn stereo_round_trips() {
+    for (name, reference, joints) in [
+        ("stereo_head", "head", ["left_pan", "right_pan"]),
+        ("roger", "base", ["left_eye_pan", "right_eye_pan"]),
+    ] {
+        let model = model(name);
+        let d = 0.08;
+        let mut r = rng(413);
+        let mut tested = 0;
+        while tested < 200 {
+            let pans = [r.random_range(-0.6..0.6), r.random_range(-0.6..0.6)];
+            let q = HashMap::from([
+                (joints[0].to_string(), pans[0]),
+                (joints[1].to_string(), pans[1]),
+            ]);
+            let l = CameraView::new(&model, "left_camera", reference, &q).expect("camera");
+            let rt = CameraView::new(&model, "right_camera", reference, &q).expect("camera");
+            let p = Vector3::new(r.random_range(0.2..3.0), r.random_range(-1.0..1.0), 0.0);
+            let (Ok(ul), Ok(ur)) = (l.project(&p), rt.project(&p)) else {
+                continue;
+            };
+            if !(l.sees(ul) && rt.sees(ur)) {
+                continue;
+            }
+            tested += 1;
+            let found = vision::triangulate(&l, ul, &rt, ur).expect("converging rays");
+            assert!(
+                (found.point - p).norm() < 1e-9 * p.norm().max(1.0),
+                "{name}: {found:?} {p}"
+            );
+            // Eq. 4.13 with γ = θ + φ (pan axes through the pinholes).
+            let gl = pans[0] + l.angles(ul).0;
+            let gr = pans[1] + rt.angles(ur).0;
+            let seed = planar::triangulate(d, gl, gr).expect("converging");
+            assert!((seed - p.xy()).norm() < 1e-9, "{name}: {seed} {p}");
+            // Eq. 4.24 against the numeric oculomotor Jacobian.
+            let j = vision::oculomotor_jacobian(&l, ul, &rt, ur).expect("converging");
+            let js = planar::oculomotor_jacobian(d, gl, gr).expect("converging");
+            assert!(
+                (j.fixed_view::<2, 2>(0, 0) - js).abs().max() < 1e-5 * js.abs().max().max(1.0),
+                "{name}: {j} {js}"
+            );
+        }
+        // Eq. 4.12, parallel gaze: x = 2df / (u_L − u_R).
+        let q = HashMap::from([(joints[0].to_string(), 0.0), (joints[1].to_string(), 0.0)]);
+        let l = CameraView::new(&model, "left_camera", reference, &q).expect("camera");
+        let rt = CameraView::new(&model, "right_camera", reference, &q).expect("camera");
+        let p = Vector3::new(1.3, 0.2, 0.0);
+        let (ul, ur) = (
+            l.project(&p).expect("front"),
+            rt.project(&p).expect("front"),
+        );
+        let x = planar::range_from_disparity(d, 64.0, ul.u, ur.u).expect("disparity");
+        assert!(close(x, 1.3, 1e-12));
+    }
+}
+
+#[test]
+fn roger_localizability_is_poorest_in_range() {
+    // Section 4.7.3 / Figure 4.23: lateral error is small, radial error large; axes k·√λ.
+    let model = model("roger");
+    let q = HashMap::new();
+    let l = CameraView::new(&model, "left_camera", "base", &q).expect("camera");
+    let r = CameraView::new(&model, "right_camera", "base", &q).expect("camera");
+    let p = Vector3::new(0.8, 0.0, 0.0);
+    let (ul, ur) = (l.project(&p).expect("front"), r.project(&p).expect("front"));
+    let e = vision::localizability(&l, ul, &r, ur, 1.0).expect("converging");
+    assert!(close(e.k, (1.0f64 / 64.0).atan(), 1e-15));
+    assert!(
+        e.axes[0].direction[0].abs() > 0.999,
+        "the long axis is the range"
+    );
+    assert!(e.axes[0].length > 5.0 * e.axes[1].length);
+    let (gl, gr) = planar::gammas(0.08, p.x, p.y);
+    let js = planar::oculomotor_jacobian(0.08, gl, gr).expect("converging");
+    let seed = Conditioning::new(&DMatrix::from_column_slice(2, 2, js.as_slice())).expect("ok");
+    assert!(close(
+        e.axes[0].length,
+        e.k * seed.eigenvalues[0].sqrt(),
+        1e-6 * e.axes[0].length
+    ));
+    // Nearer and straight ahead the ellipse is rounder ("closest to the eyes ... maximised").
+    let near = Vector3::new(0.12, 0.0, 0.0);
+    let (nl, nr) = (
+        l.project(&near).expect("front"),
+        r.project(&near).expect("front"),
+    );
+    let en = vision::localizability(&l, nl, &r, nr, 1.0).expect("converging");
+    assert!(en.axes[0].length / en.axes[1].length < e.axes[0].length / e.axes[1].length);
+}
+
+#[test]
+fn figure_4_8_workspace_of_the_planar_2r_arm() {
+    let chain = chain("planar_2r");
+    let ws = workspace::dexterous_planar(
+        &chain,
+        &Options {
+            samples: 40_000,
+            seed: 48,
+        },
+        30,
+        8,
+    )
+    .expect("planar");
+    // The disk of radius l1 + l2 = 2 is reachable; dexterity only at the shoulder.
+    assert!(ws.reachable.contains(1.2, -1.2) && ws.reachable.contains(0.0, 1.9));
+    assert!(!ws.reachable.contains(1.6, 1.6)); // 2.26 m out
+    assert!(ws.dexterous.contains(0.0, 0.0));
+    assert_eq!(ws.dexterous.count(), 1);
+}
+
+/// What `kinc analyze`, `kinc workspace` and `kinc ellipsoids` compute, on every principal
+/// chain of every shipped robot: finite numbers and well-formed pictures.
+#[test]
+fn analysis_commands_work_on_every_shipped_robot() {
+    let mut r = rng(2024);
+    let mut chains = 0;
+    for file in robot_files() {
+        let loaded = kinc::front::load(&file);
+        let model = loaded.model.expect("shipped robots are valid");
+        let name = file.display();
+        for chain in model.principal_chains() {
+            if chain.dof() == 0 {
+                continue;
+            }
+            chains += 1;
+            // analyze
+            let q = random_configuration(&chain, &mut r);
+            let task = Task::default_for(&chain);
+            let c = Conditioning::at(&chain, &q, task).expect("analysable");
+            let finite = c
+                .eigenvalues
+                .iter()
+                .chain(&c.singular_values)
+                .all(|v| v.is_finite())
+                && c.manipulability().is_finite()
+                && c.eigenvectors.iter().all(|v| v.is_finite());
+            assert!(finite, "{name} {}", chain.label());
+            assert!(c.velocity_ellipsoid().iter().all(|a| a.length.is_finite()));
+            assert!(!c.force_ellipsoid().iter().any(|a| a.length.is_nan()));
+            let null = redundancy::null_space(&c.jacobian);
+            assert!(
+                (&c.jacobian * &null).norm() < 1e-9,
+                "{name} {}",
+                chain.label()
+            );
+
+            // workspace
+            let ws = workspace::reachable(
+                &chain,
+                &Options {
+                    samples: 300,
+                    seed: 1,
+                },
+            )
+            .expect("sampled");
+            let plane = Plane::default_for(&chain);
+            let grid = ws.grid(plane, 40);
+            let poses = workspace::spread_configurations(&chain, 3);
+            let picture = svg::workspace_figure(&WorkspacePicture {
+                title: format!("{} {}", model.name(), chain.label()),
+                chain: &chain,
+                reachable: &grid,
+                dexterous: None,
+                poses: &poses,
+            });
+            check_svg(&picture, "polyline", 3, &format!("{name} workspace"));
+            assert!(picture.contains("class=\"reachable\""));
+
+            // ellipsoids
+            let task = if task == Task::Planar {
+                Task::Planar
+            } else {
+                Task::Position
+            };
+            let plane = if task == Task::Planar {
+                Plane::Xy
+            } else {
+                plane
+            };
+            let picture = svg::ellipsoid_figure(&EllipsoidPicture {
+                title: format!("{} {}", model.name(), chain.label()),
+                chain: &chain,
+                task,
+                plane,
+                poses: &poses,
+            })
+            .expect("drawn");
+            check_svg(&picture, "ellipse", 6, &format!("{name} ellipsoids"));
+        }
+    }
+    assert!(chains >= 37, "{chains}");
+}
+
+fn check_svg(text: &str, element: &str, count: usize, what: &str) {
+    let doc = roxmltree::Document::parse(text).unwrap_or_else(|e| panic!("{what}: {e}"));
+    let root = doc.root_element();
+    assert_eq!(root.tag_name().name(), "svg", "{what}");
+    assert_eq!(
+        root.tag_name().namespace(),
+        Some("http://www.w3.org/2000/svg"),
+        "{what}"
+    );
+    let found = doc
+        .descendants()
+        .filter(|n| n.has_tag_name(element))
+        .count();
+    assert_eq!(found, count, "{what}: <{element}>");
+    assert!(
+        doc.descendants().any(|n| n.has_tag_name("text")),
+        "{what}: axes"
+    );
+    assert!(!text.contains("NaN"), "{what}");
+}
