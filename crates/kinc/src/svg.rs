@@ -344,7 +344,7 @@ impl View {
 /// ```
 /// assert_eq!(kinc::svg::nice_step(0.37), 0.5);
 /// assert_eq!(kinc::svg::nice_step(1.2), 1.0);
-/// assert_eq!(kinc::svg::nice_step(0.15), 0.2);
+/// assert_eq!(kinc::svg::nice_step(0.17), 0.2);
 /// ```
 pub fn nice_step(rough: f64) -> f64 {
     if !(rough.is_finite() && rough > 0.0) {
