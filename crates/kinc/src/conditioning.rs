@@ -632,7 +632,8 @@ mod tests {
     fn bad_input_is_an_error() {
         let model = robot("planar_2r");
         let chain = model.main_chain().expect("chain");
-        let err = Conditioning::at(&chain, &[0.0, 0.0, 0.0], Task::Planar).expect_err("three values");
+        let err =
+            Conditioning::at(&chain, &[0.0, 0.0, 0.0], Task::Planar).expect_err("three values");
         assert_eq!(
             err.to_string(),
             "chain base:tool has 2 joint variables, but 3 values were given"
