@@ -35,6 +35,7 @@ pub mod eval;
 pub mod expr;
 pub mod front;
 pub mod geom;
+pub mod ik;
 pub mod ir;
 pub mod model;
 pub mod redundancy;

@@ -1,0 +1,692 @@
+//! Inverse kinematics: classify each chain, plan a closed form, or say why there is none.
+//!
+//! [`Analysis::of`] looks at a chain's axes in its zero pose ([`geometry`]): which intersect,
+//! which are parallel, within a tolerance ([`ANGLE_TOLERANCE`], [`DISTANCE_TOLERANCE`]). A
+//! recognised [`Class`] yields a [`Plan`] of subproblem steps over the *idealized* geometry
+//! (axes moved onto the exact relations the class assumes); the largest move is reported as the
+//! deviation, and every candidate is afterwards refined on the exact model, so a calibrated
+//! robot still gets answers exact to 1e-12. Chains with seven joints are tried with each joint
+//! given by the caller (a *free* joint, as IKFast does). Everything else is solved numerically,
+//! and the analysis says why.
+//!
+//! [`Solver`] runs a plan with the numeric interpreter, checks and refines its candidates and
+//! applies the joint limits: it is the oracle that generated IK is tested against.
+//!
+//! # Example
+//!
+//! ```
+//! let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+//! let model = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap();
+//! let chain = model.main_chain().unwrap();
+//! let analysis = kinc::ik::Analysis::of(&chain);
+//! assert_eq!(analysis.class_id(), "planar-RR");
+//! let target = kinc::eval::fk(&chain, &[0.3, 1.2]);
+//! let solutions = kinc::ik::Solver::new(&chain, &analysis).solve(&target, None);
+//! assert_eq!(solutions.len(), 2); // elbow up and elbow down
+//! ```
+
+pub mod classes;
+pub mod geometry;
+pub mod plan;
+
+pub use classes::{Class, Position};
+pub use plan::Plan;
+
+use crate::chain::{Chain, MotionKind};
+use crate::geom::Frame;
+use classes::{Builder, Geometry};
+use geometry::ZeroPose;
+use kinc_runtime::ik::Task;
+use nalgebra::Vector3;
+
+/// Axes within this angle (rad) count as parallel.
+pub const ANGLE_TOLERANCE: f64 = 1e-3;
+/// Axes within this distance, relative to the chain's reach, count as intersecting.
+pub const DISTANCE_TOLERANCE: f64 = 1e-3;
+
+/// The outcome of analysing a chain for inverse kinematics.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// The closed-form class, or `None` when the chain is solved numerically.
+    pub class: Option<Class>,
+    /// The pose components the IK constrains.
+    pub task: Task,
+    /// The axis relations that decided the class, as sentences.
+    pub relations: Vec<String>,
+    /// The largest move of an axis from the robot's geometry to the ideal one the class
+    /// assumes (m or rad).
+    pub deviation: f64,
+    /// The chain variable the caller gives (7-DOF arms), if any.
+    pub free: Option<usize>,
+    /// The closed-form plan.
+    pub plan: Option<Plan>,
+    /// Why there is no closed form (numeric chains).
+    pub reason: Option<String>,
+}
+
+impl Analysis {
+    /// Analyses `chain`.
+    pub fn of(chain: &Chain) -> Analysis {
+        let zero = match ZeroPose::of(chain) {
+            Ok(zero) => zero,
+            Err(reason) => return Analysis::numeric(chain, None, reason),
+        };
+        if zero.is_empty() {
+            return Analysis::numeric(chain, None, "the chain has no joints".into());
+        }
+        if let Some(analysis) = planar(chain, &zero) {
+            return analysis;
+        }
+        match zero.len() {
+            6 => {
+                if let Some(analysis) = six(chain, &zero, None) {
+                    return analysis;
+                }
+                Analysis::numeric(
+                    chain,
+                    None,
+                    "no three consecutive intersecting revolute axes at either end, and no three consecutive parallel axes next to two intersecting ones: kinc knows no closed form for this 6-DOF geometry".into(),
+                )
+            }
+            7 => {
+                for free in [2, 6, 0, 4, 1, 3, 5] {
+                    if let Some(analysis) = six(chain, &zero, Some(free)) {
+                        return analysis;
+                    }
+                }
+                Analysis::numeric(
+                    chain,
+                    None,
+                    "no joint, when given by the caller, leaves a 6-DOF remainder with a closed form".into(),
+                )
+            }
+            n => Analysis::numeric(
+                chain,
+                None,
+                format!(
+                    "a {n}-DOF spatial chain: kinc has closed forms for 6-DOF arms, 7-DOF arms with one joint given, and planar and SCARA chains"
+                ),
+            ),
+        }
+    }
+
+    fn numeric(chain: &Chain, free: Option<usize>, reason: String) -> Analysis {
+        Analysis {
+            class: None,
+            task: numeric_task(chain),
+            relations: Vec::new(),
+            deviation: 0.0,
+            free,
+            plan: None,
+            reason: Some(reason),
+        }
+    }
+
+    /// The class identifier, or `numeric`.
+    pub fn class_id(&self) -> String {
+        match (&self.class, self.free) {
+            (Some(class), Some(_)) => format!("free-joint/{}", class.id()),
+            (Some(class), None) => class.id(),
+            (None, _) => "numeric".into(),
+        }
+    }
+
+    /// `closed-form` or `numeric`.
+    pub fn method(&self) -> &'static str {
+        if self.plan.is_some() {
+            "closed-form"
+        } else {
+            "numeric"
+        }
+    }
+
+    /// The largest number of solutions the closed form can return (before joint limits).
+    pub fn max_solutions(&self) -> usize {
+        self.plan.as_ref().map_or(0, Plan::max_solutions)
+    }
+}
+
+/// The task a numeric solver uses: the full pose from six joints up, planar components for
+/// planar chains, the position otherwise.
+fn numeric_task(chain: &Chain) -> Task {
+    if let Ok(zero) = ZeroPose::of(chain) {
+        if let Some(normal) = planar_normal(&zero) {
+            return classes::planar_task(&normal, chain.dof() >= 3);
+        }
+    }
+    if chain.dof() >= 6 {
+        Task::POSE
+    } else {
+        Task::POSITION
+    }
+}
+
+/// The common normal of a planar chain (revolute axes parallel, prismatic axes in the plane).
+fn planar_normal(zero: &ZeroPose) -> Option<Vector3<f64>> {
+    let revolute: Vec<_> = zero
+        .lines
+        .iter()
+        .filter(|l| l.kind == MotionKind::Rotate)
+        .collect();
+    let normal = match (revolute.first(), zero.lines.as_slice()) {
+        (Some(r), _) => r.direction,
+        (None, [a, b, ..]) => {
+            let n = a.direction.cross(&b.direction);
+            if n.norm() < ANGLE_TOLERANCE {
+                return None;
+            }
+            n.normalize()
+        }
+        (None, _) => return None,
+    };
+    let planar = zero.lines.iter().all(|l| match l.kind {
+        MotionKind::Rotate => l.direction.cross(&normal).norm() <= ANGLE_TOLERANCE,
+        MotionKind::Translate => l.direction.dot(&normal).abs() <= ANGLE_TOLERANCE,
+    });
+    planar.then_some(normal)
+}
+
+fn joint_label(chain: &Chain, variable: usize) -> String {
+    format!("{} ({})", variable + 1, chain.variables[variable].name)
+}
+
+fn labels(chain: &Chain, variables: &[usize]) -> String {
+    variables
+        .iter()
+        .map(|&v| joint_label(chain, v))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Planar chains (1–3 joints) and SCARA arms.
+fn planar(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
+    let n = zero.len();
+    let letters: String = zero
+        .lines
+        .iter()
+        .map(|l| {
+            if l.kind == MotionKind::Rotate {
+                'R'
+            } else {
+                'P'
+            }
+        })
+        .collect();
+    if n == 4 && letters == "RRPR" {
+        return scara(chain, zero);
+    }
+    let normal = planar_normal(zero)?;
+    let mut ideal = zero.clone();
+    let deviation = idealize_planar(&mut ideal, &normal, false);
+    let all: Vec<usize> = (0..n).collect();
+    let relations = vec![format!(
+        "every revolute axis of joints {} is parallel to {:?} and every prismatic axis lies in its plane, within {:.1e} rad",
+        labels(chain, &all),
+        normal.as_slice(),
+        deviation
+    )];
+    if n > 3 || (n == 3 && ideal.lines[2].kind != MotionKind::Rotate) {
+        let mut analysis = Analysis::numeric(
+            chain,
+            None,
+            format!(
+                "a planar chain with {n} joints ({letters}) is redundant for its planar task (or ends in a slide): numeric, with self-motion"
+            ),
+        );
+        analysis.relations = relations;
+        return Some(analysis);
+    }
+    let g = Geometry::new(&ideal, None);
+    let mut b = Builder::new(g.free_register + 1);
+    let task = if n == 3 {
+        // The wrist point on the last axis, then the orientation.
+        let x = g.o(2);
+        let w = b.keep(classes::project(g.apply_p(x.clone()), x.clone(), &normal));
+        classes::planar_position(&g, &mut b, 2, x, w, &normal);
+        let phi = classes::planar_angle(&g, &mut b, &normal);
+        classes::angle_remainder(&g, &mut b, phi, 2, &normal);
+        classes::planar_task(&normal, true)
+    } else {
+        let x = g.tip_point();
+        let target = b.keep(classes::project(
+            plan::V::TargetPosition,
+            x.clone(),
+            &normal,
+        ));
+        classes::planar_position(&g, &mut b, n, x, target, &normal);
+        classes::planar_task(&normal, false)
+    };
+    let plan = classes::plan(b, &g, &ideal, None, false);
+    Some(Analysis {
+        class: Some(Class::Planar(letters)),
+        task,
+        relations,
+        deviation,
+        free: None,
+        plan: Some(plan),
+        reason: None,
+    })
+}
+
+/// Makes revolute axes exactly parallel to `normal` and prismatic axes exactly in the plane
+/// (or, with `prismatic_along`, exactly along the normal); returns the largest angle moved.
+fn idealize_planar(zero: &mut ZeroPose, normal: &Vector3<f64>, prismatic_along: bool) -> f64 {
+    let mut deviation: f64 = 0.0;
+    for line in &mut zero.lines {
+        let old = line.direction;
+        let new = match (line.kind, prismatic_along) {
+            (MotionKind::Rotate, _) | (MotionKind::Translate, true) => {
+                if old.dot(normal) < 0.0 {
+                    -normal
+                } else {
+                    *normal
+                }
+            }
+            (MotionKind::Translate, false) => (old - normal * normal.dot(&old)).normalize(),
+        };
+        deviation = deviation.max(old.cross(&new).norm().atan2(old.dot(&new)));
+        line.direction = new;
+    }
+    deviation
+}
+
+fn scara(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
+    let normal = zero.lines[0].direction;
+    let aligned = zero
+        .lines
+        .iter()
+        .all(|l| l.direction.cross(&normal).norm() <= ANGLE_TOLERANCE);
+    if !aligned {
+        return None;
+    }
+    let mut ideal = zero.clone();
+    let deviation = idealize_planar(&mut ideal, &normal, true);
+    let g = Geometry::new(&ideal, None);
+    let mut b = Builder::new(g.free_register + 1);
+    // The point on the last axis: its height gives the slide, its plane position the arm.
+    let x = g.o(3);
+    let u = b.keep(g.apply_p(x.clone()));
+    let along = ideal.lines[2].direction.dot(&normal);
+    b.push(plan::Step::Assign {
+        theta: 2,
+        value: plan::S::times(
+            1.0 / along,
+            plan::S::dot(plan::V::c(normal), plan::V::sub(u.clone(), x.clone())),
+        ),
+        angle: false,
+    });
+    let lowered = b.keep(plan::V::sub(
+        u,
+        plan::V::Scaled(Box::new(plan::S::Theta(2)), Box::new(g.h(2))),
+    ));
+    let target = b.keep(classes::project(lowered, x.clone(), &normal));
+    classes::planar_position(&g, &mut b, 2, x, target, &normal);
+    let phi = classes::planar_angle(&g, &mut b, &normal);
+    classes::angle_remainder(&g, &mut b, phi, 3, &normal);
+    let plan = classes::plan(b, &g, &ideal, None, false);
+    let all: Vec<usize> = (0..4).collect();
+    Some(Analysis {
+        class: Some(Class::Scara),
+        task: classes::scara_task(&normal),
+        relations: vec![format!(
+            "joints {} move about or along parallel axes {:?}, within {:.1e} rad",
+            labels(chain, &all),
+            normal.as_slice(),
+            deviation
+        )],
+        deviation,
+        free: None,
+        plan: Some(plan),
+        reason: None,
+    })
+}
+
+/// A candidate 6-DOF geometry: the relations it needs among the solved joints (0–5).
+struct Candidate {
+    intersect: &'static [&'static [usize]],
+    parallel: &'static [&'static [usize]],
+    not_parallel: &'static [(usize, usize)],
+    prismatic: &'static [usize],
+    shape: Shape,
+}
+
+#[derive(Clone, Copy)]
+enum Shape {
+    Wrist(Position),
+    ThreeParallel,
+}
+
+const CANDIDATES: &[Candidate] = &[
+    Candidate {
+        intersect: &[&[3, 4, 5]],
+        parallel: &[&[1, 2]],
+        not_parallel: &[(0, 1)],
+        prismatic: &[],
+        shape: Shape::Wrist(Position::ParallelElbow),
+    },
+    Candidate {
+        intersect: &[&[3, 4, 5], &[0, 1]],
+        parallel: &[],
+        not_parallel: &[],
+        prismatic: &[],
+        shape: Shape::Wrist(Position::IntersectingShoulder),
+    },
+    Candidate {
+        intersect: &[&[3, 4, 5]],
+        parallel: &[&[0, 1]],
+        not_parallel: &[(0, 2)],
+        prismatic: &[],
+        shape: Shape::Wrist(Position::ParallelShoulder),
+    },
+    Candidate {
+        intersect: &[&[3, 4, 5], &[1, 2]],
+        parallel: &[],
+        not_parallel: &[],
+        prismatic: &[],
+        shape: Shape::Wrist(Position::IntersectingElbow),
+    },
+    Candidate {
+        intersect: &[&[3, 4, 5], &[0, 1]],
+        parallel: &[],
+        not_parallel: &[],
+        prismatic: &[2],
+        shape: Shape::Wrist(Position::PrismaticReach),
+    },
+    Candidate {
+        intersect: &[&[4, 5]],
+        parallel: &[&[1, 2, 3]],
+        not_parallel: &[(0, 1), (1, 4)],
+        prismatic: &[],
+        shape: Shape::ThreeParallel,
+    },
+];
+
+/// The six solved lines of `zero` with joint `free` at displacement `theta` (removed, and the
+/// lines after it moved by it).
+fn solved_view(zero: &ZeroPose, free: Option<usize>, theta: f64) -> ZeroPose {
+    let Some(f) = free else { return zero.clone() };
+    let motion = geometry::line_motion(&zero.lines[f], theta);
+    let lines = zero
+        .lines
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| *i != f)
+        .map(|(i, l)| {
+            let mut l = *l;
+            if i > f {
+                l.direction = motion.rotation * l.direction;
+                l.point = motion.apply(&l.point);
+            }
+            l
+        })
+        .collect();
+    ZeroPose {
+        lines,
+        tip: motion.then(&zero.tip),
+    }
+}
+
+impl Candidate {
+    /// Whether `view` satisfies the candidate's relations.
+    fn fits(&self, view: &ZeroPose, distance_tolerance: f64) -> bool {
+        let kinds_ok = (0..6).all(|j| {
+            let prismatic = self.prismatic.contains(&j);
+            (view.lines[j].kind == MotionKind::Translate) == prismatic
+        });
+        kinds_ok
+            && self
+                .intersect
+                .iter()
+                .all(|set| view.intersect(set, distance_tolerance).is_some())
+            && self
+                .parallel
+                .iter()
+                .all(|set| view.all_parallel(set, ANGLE_TOLERANCE).is_some())
+            && self
+                .not_parallel
+                .iter()
+                .all(|&(a, b)| view.parallel(a, b) > 10.0 * ANGLE_TOLERANCE)
+    }
+}
+
+/// Tries every 6-DOF candidate on `zero` (forward, then reversed) with joint `free` given.
+fn six(chain: &Chain, zero: &ZeroPose, free: Option<usize>) -> Option<Analysis> {
+    let n = zero.len();
+    let tolerance = DISTANCE_TOLERANCE * zero.reach();
+    for reversed in [false, true] {
+        let oriented = if reversed {
+            zero.reversed()
+        } else {
+            zero.clone()
+        };
+        let free_line = free.map(|f| if reversed { n - 1 - f } else { f });
+        let views = [
+            solved_view(&oriented, free_line, 0.0),
+            solved_view(&oriented, free_line, 1.1),
+        ];
+        // Line index of solved joint j in `oriented`.
+        let line_of = |j: usize| match free_line {
+            Some(f) if j >= f => j + 1,
+            _ => j,
+        };
+        let variable_of = |j: usize| {
+            let line = line_of(j);
+            if reversed { n - 1 - line } else { line }
+        };
+        for candidate in CANDIDATES {
+            // With a free joint, every set must lie on one side of it.
+            let one_side = |set: &[usize]| {
+                free_line.is_none_or(|f| {
+                    set.iter().all(|&j| line_of(j) < f) || set.iter().all(|&j| line_of(j) > f)
+                })
+            };
+            if !candidate
+                .intersect
+                .iter()
+                .chain(candidate.parallel)
+                .all(|s| one_side(s))
+            {
+                continue;
+            }
+            if !views.iter().all(|v| candidate.fits(v, tolerance)) {
+                continue;
+            }
+            // Idealize in the oriented zero pose (the free joint at 0).
+            let mut ideal = oriented.clone();
+            let mut deviation: f64 = 0.0;
+            let mut relations = Vec::new();
+            for set in candidate.parallel {
+                let lines: Vec<usize> = set.iter().map(|&j| line_of(j)).collect();
+                let worst = ideal.all_parallel(&lines, f64::INFINITY).unwrap_or(0.0);
+                ideal.make_parallel(&lines);
+                deviation = deviation.max(worst);
+                let vars: Vec<usize> = set.iter().map(|&j| variable_of(j)).collect();
+                relations.push(format!(
+                    "joints {} are parallel, within {worst:.1e} rad",
+                    labels(chain, &vars)
+                ));
+            }
+            for set in candidate.intersect {
+                let lines: Vec<usize> = set.iter().map(|&j| line_of(j)).collect();
+                let (point, worst) = ideal.common_point(&lines);
+                ideal.make_intersect(&lines, point);
+                deviation = deviation.max(worst);
+                let vars: Vec<usize> = set.iter().map(|&j| variable_of(j)).collect();
+                relations.push(format!(
+                    "joints {} meet at [{:.4}, {:.4}, {:.4}], within {worst:.1e} m",
+                    labels(chain, &vars),
+                    point.x,
+                    point.y,
+                    point.z
+                ));
+            }
+            let g = Geometry::new(&ideal, free_line);
+            let mut b = Builder::new(g.free_register + 1);
+            let class = match candidate.shape {
+                Shape::Wrist(position) => {
+                    let wrist_point = ideal.lines[line_of(3)].point;
+                    let w_zero = g.point_on(3, wrist_point);
+                    let w = b.keep(g.apply_p(w_zero.clone()));
+                    classes::wrist_position(&g, &mut b, position, w_zero, w);
+                    classes::wrist_orientation(&g, &mut b);
+                    if reversed {
+                        Class::SphericalShoulder(position)
+                    } else {
+                        Class::SphericalWrist(position)
+                    }
+                }
+                Shape::ThreeParallel => {
+                    let x = g.point_on(4, ideal.lines[line_of(4)].point);
+                    classes::three_parallel(&g, &mut b, x);
+                    if reversed {
+                        Class::ThreeParallelReversed
+                    } else {
+                        Class::ThreeParallel
+                    }
+                }
+            };
+            if let Some(f) = free {
+                relations.push(format!(
+                    "joint {} is given by the caller",
+                    joint_label(chain, f)
+                ));
+            }
+            let plan = classes::plan(b, &g, &ideal, free_line, reversed);
+            return Some(Analysis {
+                class: Some(class),
+                task: Task::POSE,
+                relations,
+                deviation,
+                free,
+                plan: Some(plan),
+                reason: None,
+            });
+        }
+    }
+    None
+}
+
+/// One IK solution.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Chain variables (rad, m), within the limits.
+    pub q: Vec<f64>,
+    /// A representative of a singular case.
+    pub singular: bool,
+}
+
+/// Runs a chain's IK through the plan interpreter (or the numeric solver) and the same
+/// checking, refinement and limit handling that generated code uses.
+pub struct Solver<'a> {
+    chain: &'a Chain,
+    analysis: &'a Analysis,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    revolute: Vec<bool>,
+}
+
+/// Restart seeds for the numeric solver.
+pub const NUMERIC_SEEDS: usize = 24;
+
+impl<'a> Solver<'a> {
+    /// A solver for `chain` with its `analysis`.
+    pub fn new(chain: &'a Chain, analysis: &'a Analysis) -> Solver<'a> {
+        Solver {
+            chain,
+            analysis,
+            lower: chain
+                .variables
+                .iter()
+                .map(|v| v.lower.unwrap_or(f64::NEG_INFINITY))
+                .collect(),
+            upper: chain
+                .variables
+                .iter()
+                .map(|v| v.upper.unwrap_or(f64::INFINITY))
+                .collect(),
+            revolute: chain.variables.iter().map(|v| v.is_rotational()).collect(),
+        }
+    }
+
+    /// The plan's raw candidates (no checks, no limits).
+    pub fn candidates(&self, target: &Frame, free: Option<f64>) -> Vec<plan::Candidate> {
+        match &self.analysis.plan {
+            Some(plan) => plan.run(target, free.unwrap_or(0.0)),
+            None => Vec::new(),
+        }
+    }
+
+    /// Every solution for the tip pose `target` (and the free joint's value, for 7-DOF arms;
+    /// `0` when not given), checked on the exact model, within the limits, without repeats.
+    pub fn solve(&self, target: &Frame, free: Option<f64>) -> Vec<Solution> {
+        macro_rules! dispatch {
+            ($($n:literal),*) => {
+                match self.chain.dof() {
+                    $($n => self.solve_n::<$n>(target, free),)*
+                    _ => Vec::new(),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+    }
+
+    fn solve_n<const N: usize>(&self, target: &Frame, free: Option<f64>) -> Vec<Solution> {
+        let chain = self.chain;
+        let fk = |q: &[f64; N]| crate::eval::fk(chain, q).to_matrix();
+        let jacobian = |q: &[f64; N]| {
+            let j = crate::eval::jacobian(chain, q);
+            nalgebra::SMatrix::<f64, 6, N>::from_fn(|r, c| j[(r, c)])
+        };
+        let array = |v: &[f64]| -> [f64; N] { std::array::from_fn(|i| v[i]) };
+        let (lower, upper, revolute) = (
+            array(&self.lower),
+            array(&self.upper),
+            std::array::from_fn(|i| self.revolute[i]),
+        );
+        let model = kinc_runtime::ik::Model {
+            fk,
+            jacobian,
+            task: &self.analysis.task,
+            lower: &lower,
+            upper: &upper,
+            revolute: &revolute,
+        };
+        let target_matrix = target.to_matrix();
+        let mut out = Collect::<N>(Vec::new());
+        match &self.analysis.plan {
+            Some(plan) => {
+                let mut raw = kinc_runtime::ik::Solutions::<N, 64>::new();
+                for (q, singular) in plan.run(target, free.unwrap_or(0.0)) {
+                    raw.push(array(&q), singular);
+                }
+                kinc_runtime::ik::finish(&raw, &target_matrix, &model, &mut out);
+            }
+            None => {
+                let seeds: [[f64; N]; NUMERIC_SEEDS] =
+                    kinc_runtime::ik::seeds(&lower, &upper, &revolute);
+                kinc_runtime::ik::numeric::<N, NUMERIC_SEEDS, _, _>(
+                    &target_matrix,
+                    &model,
+                    &seeds,
+                    &mut out,
+                );
+            }
+        }
+        out.0
+            .into_iter()
+            .map(|(q, singular)| Solution {
+                q: q.to_vec(),
+                singular,
+            })
+            .collect()
+    }
+}
+
+struct Collect<const N: usize>(Vec<([f64; N], bool)>);
+
+impl<const N: usize> kinc_runtime::ik::Sink<N> for Collect<N> {
+    fn push(&mut self, q: [f64; N], singular: bool) -> bool {
+        self.0.push((q, singular));
+        true
+    }
+}

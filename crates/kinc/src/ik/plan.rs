@@ -1,0 +1,524 @@
+//! IK plans: a straight list of subproblem steps over small vector expressions, and the
+//! interpreter that executes them.
+//!
+//! A plan is what the analysis decides and the back-end emits: each [`Step`] solves one or two
+//! joint displacements `θ` with a subproblem (`sp1`…`sp4`, line–sphere) or assigns one from
+//! others, and branching steps multiply the solutions. Vector expressions ([`V`]) combine
+//! constants, the target pose, and rotations by already-solved joints. [`Plan::run`] executes a
+//! plan numerically with the same subproblem functions that generated code calls, so generated
+//! IK can be tested against it.
+//!
+//! # Example
+//!
+//! ```
+//! use kinc::ik::plan::{Plan, Step, V, S};
+//! use nalgebra::Vector3;
+//! // One revolute joint about z turning the point (1, 0, 0) onto the target position.
+//! let plan = Plan {
+//!     thetas: 1,
+//!     registers: 0,
+//!     steps: vec![Step::Sp1 { theta: 0, p1: V::c(Vector3::x()), p2: V::TargetPosition, k: V::c(Vector3::z()) }],
+//!     outputs: vec![kinc::ik::plan::Output { theta: 0, sign: 1.0 }],
+//!     invert_target: false,
+//!     free: None,
+//! };
+//! let target = kinc::geom::Frame::translation(Vector3::new(0.0, 1.0, 0.0));
+//! let solutions = plan.run(&target, 0.0);
+//! assert!((solutions[0].0[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+//! ```
+
+use crate::geom::Frame;
+use kinc_runtime::subproblem::{self, Root, Roots};
+use nalgebra::{Matrix3, Vector3};
+
+/// A vector expression.
+#[derive(Debug, Clone, PartialEq)]
+pub enum V {
+    /// A constant.
+    Const(Vector3<f64>),
+    /// The target position.
+    TargetPosition,
+    /// `R_target · v`.
+    TargetRotate(Box<V>),
+    /// `R_targetᵀ · v`.
+    TargetUnrotate(Box<V>),
+    /// A constant matrix times `v`.
+    MatMul(Matrix3<f64>, Box<V>),
+    /// `R(axis, ±θ) · v` for a solved joint displacement `θ`.
+    Joint {
+        /// The rotation axis.
+        axis: Box<V>,
+        /// The θ register.
+        theta: usize,
+        /// Rotate by `-θ` instead of `θ`.
+        inverse: bool,
+        /// The rotated vector.
+        v: Box<V>,
+    },
+    /// Sum.
+    Add(Box<V>, Box<V>),
+    /// Difference.
+    Sub(Box<V>, Box<V>),
+    /// `s · v`.
+    Scaled(Box<S>, Box<V>),
+    /// A vector register set by [`Step::Let`].
+    Reg(usize),
+}
+
+/// A scalar expression.
+#[derive(Debug, Clone, PartialEq)]
+pub enum S {
+    /// A constant.
+    Const(f64),
+    /// Dot product.
+    Dot(Box<V>, Box<V>),
+    /// Euclidean norm.
+    Norm(Box<V>),
+    /// A solved θ register.
+    Theta(usize),
+    /// Sum.
+    Add(Box<S>, Box<S>),
+    /// Difference.
+    Sub(Box<S>, Box<S>),
+    /// Product with a constant.
+    Times(f64, Box<S>),
+}
+
+impl V {
+    /// A constant vector.
+    pub fn c(v: Vector3<f64>) -> V {
+        V::Const(v)
+    }
+
+    /// The constant value, if the expression is constant.
+    pub fn constant(&self) -> Option<Vector3<f64>> {
+        match self {
+            V::Const(v) => Some(*v),
+            _ => None,
+        }
+    }
+
+    /// `a + b`, folded when both are constant.
+    pub fn add(a: V, b: V) -> V {
+        match (a.constant(), b.constant()) {
+            (Some(x), Some(y)) => V::Const(x + y),
+            (_, Some(y)) if y == Vector3::zeros() => a,
+            (Some(x), _) if x == Vector3::zeros() => b,
+            _ => V::Add(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// `a - b`, folded when both are constant.
+    pub fn sub(a: V, b: V) -> V {
+        match (a.constant(), b.constant()) {
+            (Some(x), Some(y)) => V::Const(x - y),
+            (_, Some(y)) if y == Vector3::zeros() => a,
+            _ => V::Sub(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// `m · v`, folded when `v` is constant.
+    pub fn mat(m: Matrix3<f64>, v: V) -> V {
+        if m == Matrix3::identity() {
+            return v;
+        }
+        match v.constant() {
+            Some(x) => V::Const(m * x),
+            None => V::MatMul(m, Box::new(v)),
+        }
+    }
+
+    /// `R(axis, θ) · v` (or `-θ` when `inverse`).
+    pub fn joint(axis: V, theta: usize, inverse: bool, v: V) -> V {
+        V::Joint {
+            axis: Box::new(axis),
+            theta,
+            inverse,
+            v: Box::new(v),
+        }
+    }
+
+    /// `R_target · v`.
+    pub fn rotate(v: V) -> V {
+        V::TargetRotate(Box::new(v))
+    }
+
+    /// `R_targetᵀ · v`.
+    pub fn unrotate(v: V) -> V {
+        V::TargetUnrotate(Box::new(v))
+    }
+
+    /// `-v`.
+    pub fn neg(v: V) -> V {
+        match v.constant() {
+            Some(x) => V::Const(-x),
+            None => V::sub(V::Const(Vector3::zeros()), v),
+        }
+    }
+
+    /// Whether the expression reads θ register `theta`.
+    pub fn uses_theta(&self, theta: usize) -> bool {
+        match self {
+            V::Const(_) | V::TargetPosition | V::Reg(_) => false,
+            V::TargetRotate(v) | V::TargetUnrotate(v) | V::MatMul(_, v) => v.uses_theta(theta),
+            V::Joint {
+                axis, theta: t, v, ..
+            } => *t == theta || axis.uses_theta(theta) || v.uses_theta(theta),
+            V::Add(a, b) | V::Sub(a, b) => a.uses_theta(theta) || b.uses_theta(theta),
+            V::Scaled(s, v) => s.uses_theta(theta) || v.uses_theta(theta),
+        }
+    }
+}
+
+impl S {
+    /// `a · b`, folded when both are constant.
+    pub fn dot(a: V, b: V) -> S {
+        match (a.constant(), b.constant()) {
+            (Some(x), Some(y)) => S::Const(x.dot(&y)),
+            _ => S::Dot(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// `‖v‖`, folded when constant.
+    pub fn norm(v: V) -> S {
+        match v.constant() {
+            Some(x) => S::Const(x.norm()),
+            None => S::Norm(Box::new(v)),
+        }
+    }
+
+    /// `a + b`.
+    pub fn add(a: S, b: S) -> S {
+        match (&a, &b) {
+            (S::Const(x), S::Const(y)) => S::Const(x + y),
+            (_, S::Const(y)) if *y == 0.0 => a,
+            (S::Const(x), _) if *x == 0.0 => b,
+            _ => S::Add(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// `a - b`.
+    pub fn sub(a: S, b: S) -> S {
+        match (&a, &b) {
+            (S::Const(x), S::Const(y)) => S::Const(x - y),
+            (_, S::Const(y)) if *y == 0.0 => a,
+            _ => S::Sub(Box::new(a), Box::new(b)),
+        }
+    }
+
+    /// `k · a`.
+    pub fn times(k: f64, a: S) -> S {
+        match a {
+            S::Const(x) => S::Const(k * x),
+            _ if k == 1.0 => a,
+            _ => S::Times(k, Box::new(a)),
+        }
+    }
+
+    /// Whether the expression reads θ register `theta`.
+    pub fn uses_theta(&self, theta: usize) -> bool {
+        match self {
+            S::Const(_) => false,
+            S::Theta(t) => *t == theta,
+            S::Dot(a, b) => a.uses_theta(theta) || b.uses_theta(theta),
+            S::Norm(v) => v.uses_theta(theta),
+            S::Add(a, b) | S::Sub(a, b) => a.uses_theta(theta) || b.uses_theta(theta),
+            S::Times(_, a) => a.uses_theta(theta),
+        }
+    }
+}
+
+/// One step of a plan.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Step {
+    /// Store a vector in a register.
+    Let {
+        /// The register.
+        reg: usize,
+        /// Its value.
+        value: V,
+    },
+    /// `θ` with `R(k, θ)·p1 = p2` (subproblem 1).
+    Sp1 {
+        /// The θ register solved.
+        theta: usize,
+        /// Vector rotated.
+        p1: V,
+        /// Its image.
+        p2: V,
+        /// Axis.
+        k: V,
+    },
+    /// `(θa, θb)` with `R(k1, θa)·p1 = R(k2, θb)·p2` (subproblem 2).
+    Sp2 {
+        /// The θ registers solved.
+        theta: [usize; 2],
+        /// First vector.
+        p1: V,
+        /// Second vector.
+        p2: V,
+        /// First axis.
+        k1: V,
+        /// Second axis.
+        k2: V,
+    },
+    /// `θ` with `‖R(k, θ)·p1 − p2‖ = d` (subproblem 3).
+    Sp3 {
+        /// The θ register solved.
+        theta: usize,
+        /// Vector rotated.
+        p1: V,
+        /// Point it is measured from.
+        p2: V,
+        /// Axis.
+        k: V,
+        /// Distance.
+        d: S,
+    },
+    /// `θ` with `hᵀ·R(k, θ)·p = d` (subproblem 4).
+    Sp4 {
+        /// The θ register solved.
+        theta: usize,
+        /// Direction measured along.
+        h: V,
+        /// Vector rotated.
+        p: V,
+        /// Axis.
+        k: V,
+        /// Value.
+        d: S,
+    },
+    /// `t` with `‖a + t·h‖ = d` (a prismatic joint meeting a sphere).
+    LineSphere {
+        /// The θ register solved (a length).
+        theta: usize,
+        /// Offset.
+        a: V,
+        /// Unit direction.
+        h: V,
+        /// Distance.
+        d: S,
+    },
+    /// `θ = value` (an angle is wrapped into `(-π, π]` when `angle`).
+    Assign {
+        /// The θ register set.
+        theta: usize,
+        /// Its value.
+        value: S,
+        /// Whether it is an angle.
+        angle: bool,
+    },
+}
+
+impl Step {
+    /// The most solutions the step can branch into.
+    pub fn branching(&self) -> usize {
+        match self {
+            Step::Sp2 { .. } | Step::Sp3 { .. } | Step::Sp4 { .. } | Step::LineSphere { .. } => 2,
+            _ => 1,
+        }
+    }
+
+    /// The subproblem's name, for descriptions.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Step::Let { .. } => "let",
+            Step::Sp1 { .. } => "subproblem 1",
+            Step::Sp2 { .. } => "subproblem 2",
+            Step::Sp3 { .. } => "subproblem 3",
+            Step::Sp4 { .. } => "subproblem 4",
+            Step::LineSphere { .. } => "line-sphere",
+            Step::Assign { .. } => "assign",
+        }
+    }
+}
+
+/// How a chain variable is read off the θ registers: `q = sign · θ[theta]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Output {
+    /// The θ register.
+    pub theta: usize,
+    /// `±1`.
+    pub sign: f64,
+}
+
+/// A complete IK plan.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Number of θ registers (solved joints and auxiliary angles).
+    pub thetas: usize,
+    /// Number of vector registers.
+    pub registers: usize,
+    /// The steps, in order.
+    pub steps: Vec<Step>,
+    /// One output per chain variable, in chain order.
+    pub outputs: Vec<Output>,
+    /// Solve for the inverse of the target (the plan is for the reversed chain).
+    pub invert_target: bool,
+    /// The θ register preset with the caller's free joint value, and that value's sign
+    /// (`θ = sign · q_free`).
+    pub free: Option<Output>,
+}
+
+/// One candidate solution from [`Plan::run`]: the chain variables and the singular flag.
+pub type Candidate = (Vec<f64>, bool);
+
+impl Plan {
+    /// The largest number of candidates the plan can produce.
+    pub fn max_solutions(&self) -> usize {
+        self.steps.iter().map(Step::branching).product()
+    }
+
+    /// Executes the plan for a target pose of the chain's tip (and the free joint's value
+    /// `free`, ignored when the plan has none), returning every candidate.
+    pub fn run(&self, target: &Frame, free: f64) -> Vec<Candidate> {
+        let target = if self.invert_target {
+            target.inverse()
+        } else {
+            *target
+        };
+        let mut env = Env {
+            target,
+            thetas: vec![Root::ZERO; self.thetas],
+            registers: vec![Vector3::zeros(); self.registers],
+        };
+        if let Some(f) = self.free {
+            env.thetas[f.theta] = Root::angle(f.sign * free);
+        }
+        let mut out = Vec::new();
+        self.execute(0, &mut env, false, &mut out);
+        out
+    }
+
+    fn execute(&self, index: usize, env: &mut Env, singular: bool, out: &mut Vec<Candidate>) {
+        let Some(step) = self.steps.get(index) else {
+            let q = self
+                .outputs
+                .iter()
+                .map(|o| o.sign * env.thetas[o.theta].value)
+                .collect();
+            out.push((q, singular));
+            return;
+        };
+        let mut branch = |env: &mut Env, roots: Roots, theta: usize| {
+            for root in roots.as_slice() {
+                env.thetas[theta] = *root;
+                self.execute(index + 1, env, singular || roots.singular, out);
+            }
+        };
+        match step {
+            Step::Let { reg, value } => {
+                env.registers[*reg] = env.vector(value);
+                self.execute(index + 1, env, singular, out);
+            }
+            Step::Sp1 { theta, p1, p2, k } => {
+                let roots = subproblem::sp1(&env.vector(p1), &env.vector(p2), &env.vector(k));
+                branch(env, roots, *theta);
+            }
+            Step::Sp3 {
+                theta,
+                p1,
+                p2,
+                k,
+                d,
+            } => {
+                let roots = subproblem::sp3(
+                    &env.vector(p1),
+                    &env.vector(p2),
+                    &env.vector(k),
+                    env.scalar(d),
+                );
+                branch(env, roots, *theta);
+            }
+            Step::Sp4 { theta, h, p, k, d } => {
+                let roots = subproblem::sp4(
+                    &env.vector(h),
+                    &env.vector(p),
+                    &env.vector(k),
+                    env.scalar(d),
+                );
+                branch(env, roots, *theta);
+            }
+            Step::LineSphere { theta, a, h, d } => {
+                let roots = subproblem::line_sphere(&env.vector(a), &env.vector(h), env.scalar(d));
+                branch(env, roots, *theta);
+            }
+            Step::Sp2 {
+                theta,
+                p1,
+                p2,
+                k1,
+                k2,
+            } => {
+                let pairs = subproblem::sp2(
+                    &env.vector(p1),
+                    &env.vector(p2),
+                    &env.vector(k1),
+                    &env.vector(k2),
+                );
+                for [a, b] in pairs.as_slice() {
+                    env.thetas[theta[0]] = *a;
+                    env.thetas[theta[1]] = *b;
+                    self.execute(index + 1, env, singular || pairs.singular, out);
+                }
+            }
+            Step::Assign {
+                theta,
+                value,
+                angle,
+            } => {
+                let v = env.scalar(value);
+                env.thetas[*theta] = if *angle {
+                    Root::angle(subproblem::wrap(v))
+                } else {
+                    Root::length(v)
+                };
+                self.execute(index + 1, env, singular, out);
+            }
+        }
+    }
+}
+
+struct Env {
+    target: Frame,
+    thetas: Vec<Root>,
+    registers: Vec<Vector3<f64>>,
+}
+
+impl Env {
+    fn vector(&self, v: &V) -> Vector3<f64> {
+        match v {
+            V::Const(x) => *x,
+            V::TargetPosition => self.target.translation,
+            V::TargetRotate(v) => self.target.rotation * self.vector(v),
+            V::TargetUnrotate(v) => self.target.rotation.transpose() * self.vector(v),
+            V::MatMul(m, v) => m * self.vector(v),
+            V::Joint {
+                axis,
+                theta,
+                inverse,
+                v,
+            } => {
+                let t = self.thetas[*theta];
+                let s = if *inverse { -t.sin } else { t.sin };
+                subproblem::rotate_sc(&self.vector(axis), s, t.cos, &self.vector(v))
+            }
+            V::Add(a, b) => self.vector(a) + self.vector(b),
+            V::Sub(a, b) => self.vector(a) - self.vector(b),
+            V::Scaled(s, v) => self.vector(v) * self.scalar(s),
+            V::Reg(r) => self.registers[*r],
+        }
+    }
+
+    fn scalar(&self, s: &S) -> f64 {
+        match s {
+            S::Const(x) => *x,
+            S::Dot(a, b) => self.vector(a).dot(&self.vector(b)),
+            S::Norm(v) => self.vector(v).norm(),
+            S::Theta(t) => self.thetas[*t].value,
+            S::Add(a, b) => self.scalar(a) + self.scalar(b),
+            S::Sub(a, b) => self.scalar(a) - self.scalar(b),
+            S::Times(k, a) => k * self.scalar(a),
+        }
+    }
+}
