@@ -12,6 +12,7 @@ mod args;
 mod ellipsoids;
 mod info;
 mod validate;
+mod vision;
 mod workspace;
 
 use clap::{Parser, Subcommand, ValueEnum};
@@ -63,6 +64,10 @@ enum Command {
     Workspace(workspace::Args),
     /// Velocity and force ellipsoids at one or more configurations; draw them as SVG.
     Ellipsoids(ellipsoids::Args),
+    /// Project a point into one of the robot's cameras (u = -f·y/x, v = -f·z/x).
+    Project(vision::ProjectArgs),
+    /// Triangulate a feature seen by two of the robot's cameras; its localizability ellipsoid.
+    Triangulate(vision::TriangulateArgs),
 }
 
 fn main() -> ExitCode {
@@ -77,6 +82,8 @@ fn main() -> ExitCode {
         Command::Analyze(a) => analyze::run(&a),
         Command::Workspace(a) => workspace::run(&a),
         Command::Ellipsoids(a) => ellipsoids::run(&a),
+        Command::Project(a) => vision::project(&a),
+        Command::Triangulate(a) => vision::triangulate(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
