@@ -117,7 +117,7 @@ fn check_names(robot: &Robot, out: &mut Vec<Diagnostic>) {
 
 fn first_at(span: Span) -> String {
     if span.is_known() {
-        format!(" (first at line {})", span.line)
+        format!(" (first at line {}, column {})", span.line, span.column)
     } else {
         String::new()
     }
@@ -131,7 +131,7 @@ fn unknown_link(name: &str, span: Span, role: &str, robot: &Robot) -> Diagnostic
     );
     match did_you_mean(name, robot.links.iter().map(|l| l.name.as_str())) {
         Some(s) => d.with_hint(format!("did you mean `{s}`?")),
-        None => d.with_hint(format!("add <link name=\"{name}\"/> or fix the name")),
+        None => d.with_hint(format!("add a link named `{name}`, or fix the name")),
     }
 }
 
@@ -169,18 +169,23 @@ fn check_references(robot: &Robot, out: &mut Vec<Diagnostic>) {
 }
 
 fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
-    let index: HashMap<&str, usize> = robot
-        .links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| (l.name.as_str(), i))
-        .collect();
+    // A name refers to its first link; a later link of the same name is reported by
+    // `check_names` and left out here, so that it is not counted again as a root.
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for (i, link) in robot.links.iter().enumerate() {
+        index.entry(link.name.as_str()).or_insert(i);
+    }
+    let duplicate = |l: usize| index.get(robot.links[l].name.as_str()) != Some(&l);
     let mut parent: Vec<Option<usize>> = vec![None; robot.links.len()];
+    // Children of joints whose parent link does not exist: `check_references` reports the
+    // joint, and the child is not reported again as a second root.
+    let mut orphaned = vec![false; robot.links.len()];
     for (j, joint) in robot.joints.iter().enumerate() {
-        let (Some(&p), Some(&c)) = (
-            index.get(joint.parent.as_str()),
-            index.get(joint.child.as_str()),
-        ) else {
+        let Some(&c) = index.get(joint.child.as_str()) else {
+            continue;
+        };
+        let Some(&p) = index.get(joint.parent.as_str()) else {
+            orphaned[c] = true;
             continue;
         };
         if p == c {
@@ -253,7 +258,7 @@ fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
         );
     }
     let roots: Vec<usize> = (0..robot.links.len())
-        .filter(|&l| parent[l].is_none())
+        .filter(|&l| parent[l].is_none() && !orphaned[l] && !duplicate(l))
         .collect();
     if roots.len() > 1 {
         let names: Vec<&str> = roots
@@ -300,11 +305,14 @@ fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
             .chain(limits.iter().flatten().copied())
             .any(|x| !x.is_finite())
         {
-            out.push(Diagnostic::error(
-                Code::NonFinite,
-                format!("joint `{}` has a NaN or infinite value", joint.name),
-                joint.span,
-            ));
+            out.push(
+                Diagnostic::error(
+                    Code::NonFinite,
+                    format!("joint `{}` has a NaN or infinite value", joint.name),
+                    joint.span,
+                )
+                .with_hint("write finite numbers in its origin, axis and limits"),
+            );
             continue;
         }
         if joint.kind.is_moving() {
@@ -320,7 +328,9 @@ fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
                         ),
                         joint.spans.axis,
                     )
-                    .with_hint("give the direction of motion, e.g. <axis xyz=\"0 0 1\"/>"),
+                    .with_hint(
+                        "give the direction of motion as a non-zero vector: `<axis xyz=\"0 0 1\"/>` in URDF, `axis: [0, 0, 1]` in YAML",
+                    ),
                 );
             } else {
                 if (norm - 1.0).abs() > AXIS_UNIT_TOLERANCE {
@@ -348,11 +358,16 @@ fn check_limits(joint: &crate::ir::Joint, out: &mut Vec<Diagnostic>) {
     let span = joint.spans.limits;
     if let (Some(lo), Some(hi)) = (l.lower, l.upper) {
         if lo > hi && joint.kind != JointKind::Continuous {
+            let unit = if joint.kind == JointKind::Prismatic {
+                "m"
+            } else {
+                "rad"
+            };
             out.push(
                 Diagnostic::error(
                     Code::LimitsInverted,
                     format!(
-                        "joint `{}` has lower limit {lo} above upper limit {hi}",
+                        "joint `{}` has lower limit {lo} {unit} above upper limit {hi} {unit}",
                         joint.name
                     ),
                     span,
@@ -386,14 +401,17 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
         let Some(mimic) = &joint.mimic else { continue };
         let span = joint.spans.mimic;
         if !(mimic.multiplier.is_finite() && mimic.offset.is_finite()) {
-            out.push(Diagnostic::error(
-                Code::NonFinite,
-                format!(
-                    "joint `{}` has a NaN or infinite mimic multiplier or offset",
-                    joint.name
-                ),
-                span,
-            ));
+            out.push(
+                Diagnostic::error(
+                    Code::NonFinite,
+                    format!(
+                        "joint `{}` has a NaN or infinite mimic multiplier or offset",
+                        joint.name
+                    ),
+                    span,
+                )
+                .with_hint("write a finite multiplier and offset"),
+            );
         }
         if joint.kind == JointKind::Fixed {
             out.push(
@@ -402,7 +420,7 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
                     format!("fixed joint `{}` cannot mimic another joint", joint.name),
                     span,
                 )
-                .with_hint("remove <mimic>, or give the joint a moving type"),
+                .with_hint("remove the mimic, or give the joint a moving type"),
             );
             continue;
         }
@@ -465,7 +483,7 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
                     ),
                     span,
                 )
-                .with_hint("one joint of the cycle must be independent; remove its <mimic>"),
+                .with_hint("one joint of the cycle must be independent; remove its mimic"),
             );
         }
     }
@@ -490,11 +508,14 @@ fn check_attachments(robot: &Robot, out: &mut Vec<Diagnostic>) {
             .chain(frame.origin.translation.iter())
             .any(|x| !x.is_finite())
         {
-            out.push(Diagnostic::error(
-                Code::NonFinite,
-                format!("frame `{}` has a NaN or infinite value", frame.name),
-                frame.span,
-            ));
+            out.push(
+                Diagnostic::error(
+                    Code::NonFinite,
+                    format!("frame `{}` has a NaN or infinite value", frame.name),
+                    frame.span,
+                )
+                .with_hint("write finite numbers in its origin"),
+            );
         }
     }
     for camera in &robot.cameras {
@@ -529,14 +550,92 @@ fn check_default_chain(model: &Model, out: &mut Vec<Diagnostic>) {
     let Some(spec) = &model.robot().default_chain else {
         return;
     };
-    if let Err(e) = model.chain(&spec.base, &spec.tip) {
+    let result = model.chain(&spec.base, &spec.tip);
+    if let Err(crate::chain::ChainError::UnknownFrame { name, suggestion }) = &result {
+        let end = if *name == spec.base { "base" } else { "tip" };
+        let hint = suggestion.as_ref().map_or_else(
+            || "name a link, frame or camera of this robot".to_string(),
+            |s| format!("did you mean `{s}`?"),
+        );
+        out.push(
+            Diagnostic::error(
+                Code::UnknownFrame,
+                format!(
+                    "the default chain's {end} `{name}` is not a link, frame or camera of this robot"
+                ),
+                spec.span,
+            )
+            .with_hint(hint),
+        );
+    } else if let Err(e) = result {
         out.push(
             Diagnostic::error(
                 Code::BadChain,
                 format!("the default chain is invalid: {e}"),
                 spec.span,
             )
-            .with_hint("name a link or frame of this robot for both `base` and `tip`"),
+            .with_hint("give `base` and `tip` two different links or frames of this robot"),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ir::{ChainSpec, Joint, Link};
+
+    fn codes(robot: Robot) -> Vec<Code> {
+        validate(robot).diagnostics.iter().map(|d| d.code).collect()
+    }
+
+    fn two_links() -> Robot {
+        let mut robot = Robot::new("r");
+        robot.links.push(Link::new("a"));
+        robot.links.push(Link::new("b"));
+        robot
+            .joints
+            .push(Joint::new("j", JointKind::Continuous, "a", "b"));
+        robot
+    }
+
+    #[test]
+    fn a_duplicate_link_is_not_also_a_second_root() {
+        let mut robot = two_links();
+        robot.links.push(Link::new("b"));
+        assert_eq!(codes(robot), [Code::DuplicateLink]);
+    }
+
+    #[test]
+    fn the_child_of_an_unknown_parent_is_not_also_a_second_root() {
+        let mut robot = two_links();
+        robot.joints[0].parent = "nope".into();
+        assert_eq!(codes(robot), [Code::UnknownLink]);
+        // A link that no joint names is still a second root.
+        let mut robot = two_links();
+        robot.links.push(Link::new("c"));
+        assert_eq!(codes(robot), [Code::MultipleRoots]);
+    }
+
+    #[test]
+    fn default_chain_ends_must_exist() {
+        let mut robot = two_links();
+        robot.default_chain = Some(ChainSpec {
+            base: "a".into(),
+            tip: "bb".into(),
+            span: Span::NONE,
+        });
+        let v = validate(robot);
+        assert!(v.model.is_none());
+        let d = &v.diagnostics[0];
+        assert_eq!(d.code, Code::UnknownFrame);
+        assert!(d.message.contains("tip `bb`"), "{d}");
+        assert_eq!(d.hint.as_deref(), Some("did you mean `b`?"));
+        let mut robot = two_links();
+        robot.default_chain = Some(ChainSpec {
+            base: "b".into(),
+            tip: "b".into(),
+            span: Span::NONE,
+        });
+        assert_eq!(codes(robot), [Code::BadChain]);
     }
 }

@@ -90,22 +90,58 @@ pub fn load(path: impl AsRef<Path>) -> Loaded {
 }
 
 /// Parses and validates a robot file's bytes; `path` picks the format and names the file.
+///
+/// Bytes that are not UTF-8 text, or that hold a NUL byte, are [`Code::NotText`], located at
+/// the first offending byte.
 pub fn load_bytes(path: &str, bytes: &[u8]) -> Loaded {
-    match std::str::from_utf8(bytes) {
-        Ok(text) if !text.contains('\0') => load_str(path, text),
-        _ => Loaded {
-            source: SourceFile::new(path, ""),
-            model: None,
-            diagnostics: vec![
-                Diagnostic::error(
-                    Code::NotText,
-                    format!("`{path}` is not a UTF-8 text file"),
-                    Span::NONE,
-                )
-                .with_hint("robot files are URDF (XML) or YAML text"),
-            ],
+    let (offset, what) = match std::str::from_utf8(bytes) {
+        Ok(text) => match text.find('\0') {
+            None => return load_str(path, text),
+            Some(nul) => (nul, "a NUL byte".to_string()),
         },
+        Err(e) => {
+            let at = e.valid_up_to();
+            let byte = bytes.get(at).copied().unwrap_or(0);
+            (at, format!("byte 0x{byte:02X}, which is not UTF-8"))
+        }
+    };
+    let source = SourceFile::new(path, shown_text(bytes));
+    let end = source
+        .text
+        .get(offset..)
+        .and_then(|rest| rest.chars().next())
+        .map_or(offset, |c| offset + c.len_utf8());
+    let span = source.span(offset, end);
+    Loaded {
+        diagnostics: vec![
+            Diagnostic::error(
+                Code::NotText,
+                format!("`{path}` is not a text file: it holds {what}"),
+                span,
+            )
+            .with_hint(
+                "robot files are URDF (XML) or YAML text in UTF-8; is this a binary file, or text saved in another encoding?",
+            ),
+        ],
+        source,
+        model: None,
     }
+}
+
+/// The text shown for a file that is not text: invalid UTF-8 replaced, and ASCII control
+/// characters (NUL among them) shown as `?` so that rendering prints nothing a terminal obeys.
+/// Offsets up to the first invalid byte are those of the file.
+fn shown_text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes)
+        .chars()
+        .map(|c| {
+            if c.is_ascii_control() && !matches!(c, '\n' | '\t' | '\r') {
+                '?'
+            } else {
+                c
+            }
+        })
+        .collect()
 }
 
 /// Parses and validates a robot description given as text; `path` picks the format (by
@@ -132,25 +168,39 @@ pub fn load_str(path: &str, text: &str) -> Loaded {
 /// errors that stopped parsing.
 pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
     let body = source.text.trim_start_matches('\u{feff}');
-    if is_blank(body) {
-        return Err(vec![
-            Diagnostic::error(
-                Code::EmptyFile,
-                format!("`{}` is empty", source.path),
-                Span::NONE,
-            )
-            .with_hint("a robot file needs a <robot> element (URDF) or a `name:` key (YAML)"),
-        ]);
-    }
     let format = Format::from_path(&source.path).unwrap_or(if body.trim_start().starts_with('<') {
         Format::Urdf
     } else {
         Format::Yaml
     });
+    // YAML comments are seen here; a URDF holding only XML comments is found by the XML
+    // parser (it has no root element).
+    let blank = match format {
+        Format::Urdf => body.trim().is_empty(),
+        Format::Yaml => is_blank(body),
+    };
+    if blank {
+        let what = if body.trim().is_empty() {
+            "is empty"
+        } else {
+            "holds only comments"
+        };
+        return Err(vec![empty_file(source, what)]);
+    }
     match format {
         Format::Urdf => urdf::parse(source),
         Format::Yaml => yaml::parse(source),
     }
+}
+
+/// The error for a file that describes no robot; `what` says why (`is empty`).
+pub(crate) fn empty_file(source: &SourceFile, what: &str) -> Diagnostic {
+    Diagnostic::error(
+        Code::EmptyFile,
+        format!("`{}` {what}: it describes no robot", source.path),
+        source.span(0, 0),
+    )
+    .with_hint("a robot file needs a <robot> element (URDF) or a `name:` key (YAML)")
 }
 
 fn is_blank(text: &str) -> bool {
@@ -250,4 +300,54 @@ fn plane_basis(n: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
     let u = (helper - n * n.dot(&helper)).normalize();
     let v = n.cross(&u);
     (u, v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn only(loaded: &Loaded) -> &Diagnostic {
+        assert_eq!(loaded.diagnostics.len(), 1, "{:?}", loaded.diagnostics);
+        assert!(loaded.model.is_none());
+        &loaded.diagnostics[0]
+    }
+
+    #[test]
+    fn bytes_that_are_not_text_are_located_at_the_first_bad_byte() {
+        let loaded = load_bytes("r.urdf", b"<robot name=\"r\">\n  <link name=\"\xff\"/>\n");
+        let d = only(&loaded);
+        assert_eq!(d.code, Code::NotText);
+        assert_eq!((d.span.line, d.span.column), (2, 15));
+        assert!(d.message.contains("0xFF"), "{d}");
+        assert!(loaded.render(false).contains("--> r.urdf:2:15"));
+        let loaded = load_bytes("r.yaml", b"name: r\n\x00\x1b[2J\n");
+        let d = only(&loaded);
+        assert_eq!((d.code, d.span.line, d.span.column), (Code::NotText, 2, 1));
+        assert!(d.message.contains("NUL"), "{d}");
+        // Control characters are not echoed to the terminal.
+        assert!(!loaded.render(false).contains('\u{1b}'));
+    }
+
+    #[test]
+    fn empty_files_point_at_their_start() {
+        for (path, text, what) in [
+            ("e.urdf", "", "is empty"),
+            ("e.urdf", " \n\t\n", "is empty"),
+            ("e.yaml", "# nothing\n\n", "holds only comments"),
+            (
+                "e.urdf",
+                "<?xml version=\"1.0\"?>\n<!-- nothing -->\n",
+                "holds no XML element",
+            ),
+        ] {
+            let loaded = load_str(path, text);
+            let d = only(&loaded);
+            assert_eq!(d.code, Code::EmptyFile, "{path}: {d}");
+            assert!(d.message.contains(what), "{d}");
+            assert_eq!((d.span.line, d.span.column), (1, 1));
+            assert!(loaded.render(false).contains(&format!("--> {path}:1:1")));
+        }
+        // `#` starts no comment in XML.
+        assert_eq!(only(&load_str("x.urdf", "# x\n")).code, Code::Syntax);
+    }
 }

@@ -346,6 +346,10 @@ fn expand_spherical(joint: &Joint) -> (Vec<Link>, Vec<Joint>) {
 
 fn xml_error(source: &SourceFile, error: &roxmltree::Error) -> Diagnostic {
     use roxmltree::Error as E;
+    if let E::NoRootNode = error {
+        // Only a declaration, comments or a DTD: nothing to read.
+        return crate::front::empty_file(source, "holds no XML element");
+    }
     let pos = error.pos();
     let span = match error {
         // These carry no position: point at the end of the text, where the file stops.
@@ -389,7 +393,6 @@ fn xml_error(source: &SourceFile, error: &roxmltree::Error) -> Diagnostic {
         }
         E::InvalidAttributeValue(_) => Some("write a literal `<` as `&lt;`".to_string()),
         E::DuplicatedAttribute(name, _) => Some(format!("remove one of the two `{name}`")),
-        E::NoRootNode => Some("a URDF file holds one <robot name=\"...\"> element".to_string()),
         E::InvalidComment(_) => Some("a comment cannot contain `--`".to_string()),
         _ => None,
     };

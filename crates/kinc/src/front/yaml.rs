@@ -451,7 +451,8 @@ impl Lowering<'_> {
         }
         for entry in &file.frames {
             let span = self.span(entry);
-            let origin = self.origin(entry.value.origin.as_ref());
+            let owner = format!("frame `{}`", entry.value.name.value);
+            let origin = self.origin(entry.value.origin.as_ref(), &owner);
             robot.frames.push(NamedFrame {
                 name: entry.value.name.value.clone(),
                 link: entry.value.link.value.clone(),
@@ -461,16 +462,17 @@ impl Lowering<'_> {
         }
         for entry in &file.cameras {
             let c = &entry.value;
+            let owner = format!("camera `{}`", c.name.value);
             let height = c
                 .height
                 .as_ref()
-                .map_or(1.0, |h| self.finite(h, "camera height"));
+                .map_or(1.0, |h| self.finite(h, &format!("the height of {owner}")));
             let camera = Camera {
                 name: c.name.value.clone(),
                 link: c.link.value.clone(),
-                origin: self.origin(c.origin.as_ref()),
-                focal_length: self.finite(&c.focal_length, "focal length"),
-                width: self.finite(&c.width, "image width"),
+                origin: self.origin(c.origin.as_ref(), &owner),
+                focal_length: self.finite(&c.focal_length, &format!("the focal length of {owner}")),
+                width: self.finite(&c.width, &format!("the width of {owner}")),
                 height,
                 span: self.span(entry),
             };
@@ -492,28 +494,37 @@ impl Lowering<'_> {
             match length.value.as_str() {
                 "m" => {}
                 "mm" => out.length = 1e-3,
-                other => self.unknown_unit(length, other, &["m", "mm"]),
+                _ => self.unknown_unit(length, "length", &["m", "mm"]),
             }
         }
         if let Some(angle) = &units.angle {
             match angle.value.as_str() {
                 "rad" => {}
                 "deg" => out.angle = std::f64::consts::PI / 180.0,
-                other => self.unknown_unit(angle, other, &["rad", "deg"]),
+                _ => self.unknown_unit(angle, "angle", &["rad", "deg"]),
             }
         }
         out
     }
 
-    fn unknown_unit(&mut self, at: &Name, unit: &str, known: &[&str]) {
+    fn unknown_unit(&mut self, at: &Name, quantity: &str, known: &[&str]) {
         let span = self.span(at);
+        let unit = at.value.as_str();
         let hint = match did_you_mean(unit, known.iter().copied()) {
             Some(s) => format!("did you mean `{s}`?"),
-            None => format!("use one of: {}", known.join(", ")),
+            None => {
+                let choices: Vec<String> =
+                    known.iter().map(|k| format!("`{quantity}: {k}`")).collect();
+                format!("write {}", choices.join(" or "))
+            }
         };
         self.errors.push(
-            Diagnostic::error(Code::UnknownUnit, format!("unknown unit `{unit}`"), span)
-                .with_hint(hint),
+            Diagnostic::error(
+                Code::UnknownUnit,
+                format!("unknown {quantity} unit `{unit}`"),
+                span,
+            )
+            .with_hint(hint),
         );
     }
 
@@ -582,18 +593,18 @@ impl Lowering<'_> {
         [value.value[0], value.value[1], value.value[2]]
     }
 
-    fn origin(&mut self, origin: Option<&OriginEntry>) -> Frame {
+    /// The frame of an `origin`; `owner` names what it belongs to (`joint \`j\``).
+    fn origin(&mut self, origin: Option<&OriginEntry>, owner: &str) -> Frame {
         let Some(origin) = origin else {
             return Frame::identity();
         };
-        let xyz = origin
-            .xyz
-            .as_ref()
-            .map_or([0.0; 3], |v| self.vector(v, "xyz"));
+        let xyz = origin.xyz.as_ref().map_or([0.0; 3], |v| {
+            self.vector(v, &format!("the origin `xyz` of {owner}"))
+        });
         let rpy = origin.rpy.as_ref().map_or([0.0; 3], |v| {
             let span = self.span(v);
             self.reject_radian_expression(span, "rpy");
-            self.vector(v, "rpy")
+            self.vector(v, &format!("the origin `rpy` of {owner}"))
         });
         Frame::xyz_rpy(
             xyz.map(|x| self.units.length(x)),
@@ -601,7 +612,7 @@ impl Lowering<'_> {
         )
     }
 
-    fn joint_kind(&mut self, at: &Name, allowed: &[&str]) -> Option<JointTypeName> {
+    fn joint_kind(&mut self, at: &Name, allowed: &[&str], owner: &str) -> Option<JointTypeName> {
         let kind = match at.value.as_str() {
             "revolute" => JointTypeName::Simple(JointKind::Revolute),
             "continuous" => JointTypeName::Simple(JointKind::Continuous),
@@ -620,7 +631,7 @@ impl Lowering<'_> {
             self.errors.push(
                 Diagnostic::error(
                     Code::UnknownJointType,
-                    format!("unknown joint type `{}`", at.value),
+                    format!("{owner} has unknown type `{}`", at.value),
                     span,
                 )
                 .with_hint(hint),
@@ -654,7 +665,10 @@ impl Lowering<'_> {
             }
         }
         let units = self.units;
-        let mut value = |v: &Option<Num>, what: &str| v.as_ref().map(|v| self.finite(v, what));
+        let mut value = |v: &Option<Num>, what: &str| {
+            v.as_ref()
+                .map(|v| self.finite(v, &format!("the {what} of joint `{owner}`")))
+        };
         let limits = Limits {
             lower: value(&l.lower, "lower limit").map(|x| units.position(kind, x)),
             upper: value(&l.upper, "upper limit").map(|x| units.position(kind, x)),
@@ -691,7 +705,8 @@ impl Lowering<'_> {
             "planar",
             "floating",
         ];
-        let Some(kind) = self.joint_kind(&j.kind, &all) else {
+        let owner = format!("joint `{}`", j.name.value);
+        let Some(kind) = self.joint_kind(&j.kind, &all, &owner) else {
             return;
         };
         let simple = match kind {
@@ -707,10 +722,10 @@ impl Lowering<'_> {
         joint.span = span;
         joint.spans.parent = self.span(&j.parent);
         joint.spans.child = self.span(&j.child);
-        joint.origin = self.origin(j.origin.as_ref());
+        joint.origin = self.origin(j.origin.as_ref(), &owner);
         if let Some(axis) = &j.axis {
             joint.spans.axis = self.span(axis);
-            joint.axis = Vector3::from(self.vector(axis, "axis"));
+            joint.axis = Vector3::from(self.vector(axis, &format!("the axis of {owner}")));
         } else {
             joint.spans.axis = span;
         }
@@ -730,14 +745,12 @@ impl Lowering<'_> {
         if let Some(mimic) = &j.mimic {
             joint.spans.mimic = self.span(mimic);
             let m = &mimic.value;
-            let multiplier = m
-                .multiplier
-                .as_ref()
-                .map_or(1.0, |v| self.finite(v, "mimic multiplier"));
-            let offset = m
-                .offset
-                .as_ref()
-                .map_or(0.0, |v| self.finite(v, "mimic offset"));
+            let multiplier = m.multiplier.as_ref().map_or(1.0, |v| {
+                self.finite(v, &format!("the mimic multiplier of {owner}"))
+            });
+            let offset = m.offset.as_ref().map_or(0.0, |v| {
+                self.finite(v, &format!("the mimic offset of {owner}"))
+            });
             joint.mimic = Some(Mimic {
                 joint: m.joint.value.clone(),
                 multiplier,
@@ -786,34 +799,38 @@ impl Lowering<'_> {
         if let Some(base_link) = &dh.base_link {
             table.base_link = base_link.value.clone();
         }
-        table.base = self.origin(dh.base.as_ref());
+        table.base = self.origin(dh.base.as_ref(), "the DH base");
         if let Some(flange) = &dh.flange {
             table.flange = flange.value.clone();
         }
         for (i, row) in dh.rows.iter().enumerate() {
             let r = &row.value;
             let span = self.span(row);
+            let joint = r
+                .joint
+                .as_ref()
+                .map_or_else(|| format!("joint{}", i + 1), |n| n.value.clone());
+            let owner = format!("DH row {} (joint `{joint}`)", i + 1);
             let kind = match &r.kind {
                 Some(k) => {
-                    match self.joint_kind(k, &["revolute", "continuous", "prismatic", "fixed"]) {
+                    let allowed = ["revolute", "continuous", "prismatic", "fixed"];
+                    match self.joint_kind(k, &allowed, &owner) {
                         Some(JointTypeName::Simple(kind)) => kind,
                         _ => continue,
                     }
                 }
                 None => JointKind::Revolute,
             };
-            let joint = r
-                .joint
-                .as_ref()
-                .map_or_else(|| format!("joint{}", i + 1), |n| n.value.clone());
             for (value, what) in [(&r.theta, "theta"), (&r.alpha, "alpha")] {
                 if let Some(value) = value {
                     let span = self.span(value);
                     self.reject_radian_expression(span, what);
                 }
             }
-            let mut num =
-                |v: &Option<Num>, what: &str| v.as_ref().map_or(0.0, |v| self.finite(v, what));
+            let mut num = |v: &Option<Num>, what: &str| {
+                v.as_ref()
+                    .map_or(0.0, |v| self.finite(v, &format!("`{what}` of {owner}")))
+            };
             let (theta, d, a, alpha) = (
                 num(&r.theta, "theta"),
                 num(&r.d, "d"),
@@ -836,7 +853,8 @@ impl Lowering<'_> {
             table.rows.push(dh_row);
         }
         if let Some(tool) = &dh.tool {
-            let origin = self.origin(tool.value.origin.as_ref());
+            let owner = format!("tool `{}`", tool.value.name.value);
+            let origin = self.origin(tool.value.origin.as_ref(), &owner);
             table.tool = Some((tool.value.name.value.clone(), origin));
         }
         Some(table)
@@ -867,12 +885,88 @@ fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error) -> Diagnos
     let span = error
         .location()
         .map_or(Span::NONE, |l| location_span(source, &l));
-    let raw = first_line(&error.without_snippet().to_string());
+    let inner = error.without_snippet();
+    // serde-saphyr's number and expression evaluator reports its errors as hook errors.
+    if let serde_saphyr::Error::HookError { msg, .. } = inner {
+        return bad_number(source, span, Some(msg));
+    }
+    let raw = first_line(&inner.to_string());
     let (code, message, hint) = classify(&raw);
-    let d = Diagnostic::error(code, message, span);
-    match hint {
-        Some(h) => d.with_hint(h),
-        None => d,
+    if code == Code::BadNumber {
+        return bad_number(source, span, None);
+    }
+    let hint = match (code, hint) {
+        (_, Some(h)) => h,
+        (Code::Syntax, None) => syntax_hint(&raw).to_string(),
+        (_, None) => "see schemas/kinc-robot.schema.json for what each key holds".to_string(),
+    };
+    Diagnostic::error(code, message, span).with_hint(hint)
+}
+
+/// A value that is not a number, named by its text and, when it has one, its key.
+fn bad_number(source: &SourceFile, span: Span, reason: Option<&str>) -> Diagnostic {
+    let written = source
+        .text
+        .get(span.range())
+        .and_then(|t| t.lines().next())
+        .unwrap_or("")
+        .trim();
+    let written: String = written.chars().take(40).collect();
+    let mut message = match (written.is_empty(), key_of(&source.text, span.start)) {
+        (true, _) => "this is not a number".to_string(),
+        (false, Some((key, false))) => {
+            format!("`{written}` (the value of `{key}`) is not a number")
+        }
+        (false, Some((key, true))) => format!("`{written}` in the list `{key}` is not a number"),
+        (false, None) => format!("`{written}` is not a number"),
+    };
+    if let Some(reason) = reason {
+        message.push_str(": ");
+        message.push_str(reason);
+    }
+    // `0.1m`, `90deg`, `1.5 rad`: a number followed by a unit.
+    let unit_suffix = written.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.')
+        && written.ends_with(|c: char| c.is_ascii_alphabetic());
+    let hint = if unit_suffix {
+        "write the number alone: units are set for the whole file, e.g. `units: {length: mm, angle: deg}`"
+    } else {
+        "write a number, or an expression such as `pi/2` or `-0.5*pi`"
+    };
+    Diagnostic::error(Code::BadNumber, message, span).with_hint(hint)
+}
+
+/// The key whose value starts at byte `offset` (`upper` in `{lower: 0, upper: x}`), and
+/// whether the value is an item of a flow list under that key (`xyz` in `xyz: [0, x, 0]`).
+fn key_of(text: &str, offset: usize) -> Option<(&str, bool)> {
+    let before = text.get(..offset)?;
+    let line = &before[before.rfind('\n').map_or(0, |i| i + 1)..];
+    let (head, in_list) = match line.trim_end().strip_suffix(':') {
+        Some(head) => (head, false),
+        None => {
+            let open = line.rfind('[')?;
+            if line[open..].contains(']') {
+                return None;
+            }
+            (line[..open].trim_end().strip_suffix(':')?, true)
+        }
+    };
+    let start = head
+        .rfind(|c: char| !(c.is_alphanumeric() || c == '_'))
+        .map_or(0, |i| i + 1);
+    let key = &head[start..];
+    (!key.is_empty()).then_some((key, in_list))
+}
+
+/// What to try for a YAML syntax error, by the parser's message.
+fn syntax_hint(raw: &str) -> &'static str {
+    if raw.contains("tab") {
+        "indent with spaces: YAML does not allow tabs in indentation"
+    } else if raw.contains("unclosed") || raw.contains("end of") {
+        "close every `[`, `{` and quote; if the file ends early, it may be truncated"
+    } else if raw.contains("mapping values are not allowed") {
+        "check the indentation (the keys of one mapping line up), and quote a value that holds `: `"
+    } else {
+        "check the indentation, and that every `[`, `{` and quote is closed"
     }
 }
 
@@ -917,6 +1011,14 @@ fn classify(raw: &str) -> (Code, String, Option<String>) {
             Some(hint.into()),
         );
     }
+    if let Some(rest) = raw.strip_prefix("duplicate mapping key: ") {
+        let key = rest.split(',').next().unwrap_or(rest).trim();
+        return (
+            Code::Syntax,
+            format!("key `{key}` appears twice in one mapping"),
+            Some("remove one of the two: each key may appear once".into()),
+        );
+    }
     if raw.starts_with("multiple YAML documents") {
         return (
             Code::Syntax,
@@ -925,7 +1027,11 @@ fn classify(raw: &str) -> (Code, String, Option<String>) {
         );
     }
     if raw.starts_with("invalid length") {
-        return (Code::WrongCount, raw.to_string(), None);
+        return (
+            Code::WrongCount,
+            raw.to_string(),
+            Some("give as many values as the key needs (three for a vector)".into()),
+        );
     }
     let wanted = [
         (
@@ -1019,5 +1125,56 @@ mod tests {
                 .abs()
                 < 1e-15
         );
+    }
+
+    #[test]
+    fn bad_numbers_name_their_text_and_key() {
+        let d = first_error(
+            "name: r\nunits: {angle: deg}\nlinks: [a, b]\njoints:\n  - {name: j, type: revolute, parent: a, child: b, limits: {lower: -90deg, upper: 90}}\n",
+        );
+        assert_eq!(d.code, Code::BadNumber, "{d}");
+        assert!(
+            d.message.starts_with("`-90deg` (the value of `lower`)"),
+            "{d}"
+        );
+        assert!(d.hint.as_deref().unwrap_or("").contains("units:"), "{d}");
+        let d = first_error(
+            "name: r\nlinks: [a, b]\njoints:\n  - {name: j, type: fixed, parent: a, child: b, origin: {xyz: [0, foo, 0]}}\n",
+        );
+        assert_eq!(d.code, Code::BadNumber, "{d}");
+        assert!(d.message.starts_with("`foo` in the list `xyz`"), "{d}");
+        assert_eq!((d.span.line, d.span.column), (4, 67), "{d}");
+        assert_eq!(key_of("a: [1, [2", 9), None);
+        assert_eq!(key_of("  d: x", 5), Some(("d", false)));
+    }
+
+    #[test]
+    fn syntax_errors_have_hints() {
+        let d = first_error("name: r\nlinks: [a]\nlinks: [b]\n");
+        assert_eq!(d.code, Code::Syntax, "{d}");
+        assert_eq!(d.message, "key `links` appears twice in one mapping");
+        let d = first_error("name: r\njoints:\n\t- a\n");
+        assert!(d.hint.as_deref().unwrap_or("").contains("tabs"), "{d}");
+        let d = first_error("name: r\nlinks: [a, b\n");
+        assert_eq!(d.code, Code::Syntax, "{d}");
+        assert!(d.hint.is_some(), "{d}");
+    }
+
+    #[test]
+    fn lowering_errors_name_their_element() {
+        let d = first_error(
+            "name: r\nlinks: [a, b]\njoints:\n  - {name: j, type: revolute, parent: a, child: b, limits: {lower: -1, upper: .inf}}\n",
+        );
+        assert_eq!(d.message, "the upper limit of joint `j` is inf");
+        let d = first_error(
+            "name: r\nlinks: [a]\nframes:\n  - {name: t, link: a, origin: {xyz: [1, 2]}}\n",
+        );
+        assert_eq!(
+            d.message,
+            "the origin `xyz` of frame `t` has 2 components; it needs 3"
+        );
+        let d = first_error("name: r\nunits: {length: cm}\nlinks: [a]\n");
+        assert_eq!(d.message, "unknown length unit `cm`");
+        assert_eq!(d.hint.as_deref(), Some("write `length: m` or `length: mm`"));
     }
 }
