@@ -1,4 +1,5 @@
 //! kinc's integration tests, compiled as one test binary.
+mod corpus;
 mod generated;
 mod robots;
 mod seed;

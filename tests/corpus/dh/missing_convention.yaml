@@ -1,0 +1,5 @@
+# A DH table without a convention.
+name: arm
+dh:
+  rows:
+    - {theta: 0, d: 0.1, a: 0, alpha: 0, limits: {lower: -1, upper: 1}}

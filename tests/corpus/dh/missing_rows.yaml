@@ -1,0 +1,4 @@
+# A DH table without rows.
+name: arm
+dh:
+  convention: standard

@@ -1,0 +1,6 @@
+# a -> b -> a.
+name: r
+links: [a, b]
+joints:
+  - {name: ab, type: continuous, parent: a, child: b}
+  - {name: ba, type: continuous, parent: b, child: a}

@@ -1,0 +1,4 @@
+# `links` is given twice.
+name: r
+links: [base]
+links: [upper]

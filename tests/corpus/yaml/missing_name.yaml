@@ -1,0 +1,2 @@
+# The robot has no `name`.
+links: [base]

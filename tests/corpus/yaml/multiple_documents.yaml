@@ -1,0 +1,6 @@
+# Two robots in one file.
+name: one
+links: [a]
+---
+name: two
+links: [b]

@@ -1,0 +1,2 @@
+# A robot with a name and nothing else.
+name: lonely

@@ -1,0 +1,9 @@
+# An infinite upper limit.
+name: r
+links: [base, upper]
+joints:
+  - name: shoulder
+    type: revolute
+    parent: base
+    child: upper
+    limits: {lower: -1, upper: .inf}

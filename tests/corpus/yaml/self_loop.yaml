@@ -1,0 +1,5 @@
+# A joint from `base` to itself.
+name: r
+links: [base]
+joints:
+  - {name: spin, type: continuous, parent: base, child: base}

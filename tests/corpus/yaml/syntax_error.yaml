@@ -1,0 +1,4 @@
+# An unclosed flow sequence.
+name: r
+links: [base, upper
+joints: []

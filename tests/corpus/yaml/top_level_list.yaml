@@ -1,0 +1,3 @@
+# The file is a list, not a mapping.
+- name: r
+- links: [base]

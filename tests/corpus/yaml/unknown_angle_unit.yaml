@@ -1,0 +1,6 @@
+# `degrees` instead of `deg`.
+name: r
+units:
+  length: mm
+  angle: degrees
+links: [base]

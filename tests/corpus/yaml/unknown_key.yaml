@@ -1,0 +1,3 @@
+# `link` is a typo of `links`.
+name: r
+link: [base]

@@ -1,0 +1,4 @@
+# Centimetres are not a unit kinc knows.
+name: r
+units: {length: cm, angle: deg}
+links: [base]

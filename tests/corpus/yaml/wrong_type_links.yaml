@@ -1,0 +1,3 @@
+# `links` must be a list, not a single name.
+name: r
+links: base
