@@ -94,6 +94,11 @@ impl<const N: usize, const CAP: usize> Solutions<N, CAP> {
         &self.q[..self.len]
     }
 
+    /// The solutions, mutably.
+    pub fn as_mut_slice(&mut self) -> &mut [[f64; N]] {
+        &mut self.q[..self.len]
+    }
+
     /// Solution `i`.
     pub fn get(&self, i: usize) -> Option<&[f64; N]> {
         self.as_slice().get(i)
@@ -129,6 +134,12 @@ impl<const N: usize, const CAP: usize> Solutions<N, CAP> {
         self.as_slice()
             .iter()
             .min_by(|a, b| distance(a, seed).total_cmp(&distance(b, seed)))
+    }
+}
+
+impl<const N: usize, const CAP: usize> AsRef<[[f64; N]]> for Solutions<N, CAP> {
+    fn as_ref(&self) -> &[[f64; N]] {
+        self.as_slice()
     }
 }
 

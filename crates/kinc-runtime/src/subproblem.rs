@@ -147,6 +147,12 @@ impl Roots {
     pub fn first(&self) -> f64 {
         self.values[0].value
     }
+
+    /// The first solution ([`Root::ZERO`] when there is none): the answer of subproblem 1,
+    /// which always has exactly one.
+    pub fn single(&self) -> Root {
+        self.values[0]
+    }
 }
 
 /// `R(k, θ)·p` by Rodrigues' formula (`k` unit).

@@ -12,6 +12,7 @@
 //! ```
 
 pub mod rust;
+mod rust_ik;
 
 use crate::chain::Chain;
 use crate::model::Model;

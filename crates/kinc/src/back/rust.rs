@@ -36,14 +36,17 @@ pub fn generate(model: &Model, source: &str, chains: &[NamedChain]) -> String {
     );
     let mut items = TokenStream::new();
     for named in chains {
+        let analysis = crate::ik::Analysis::of(&named.chain);
         header.push_str(&format!(
-            "// chain {}: {} -> {} ({} DOF)\n",
+            "// chain {}: {} -> {} ({} DOF), IK {} ({})\n",
             named.type_name,
             named.chain.base,
             named.chain.tip,
-            named.chain.dof()
+            named.chain.dof(),
+            analysis.class_id(),
+            analysis.method()
         ));
-        items.extend(chain_items(model, source, named));
+        items.extend(chain_items(model, source, named, &analysis));
     }
     let file: syn::File = match syn::parse2(items) {
         Ok(file) => file,
@@ -56,7 +59,12 @@ pub fn generate(model: &Model, source: &str, chains: &[NamedChain]) -> String {
 }
 
 /// The struct, its inherent items and its `Kinematics` impl.
-fn chain_items(model: &Model, source: &str, named: &NamedChain) -> TokenStream {
+fn chain_items(
+    model: &Model,
+    source: &str,
+    named: &NamedChain,
+    analysis: &crate::ik::Analysis,
+) -> TokenStream {
     let chain = &named.chain;
     let name = format_ident!("{}", named.type_name);
     let n = Literal::usize_unsuffixed(chain.dof());
@@ -109,6 +117,9 @@ fn chain_items(model: &Model, source: &str, named: &NamedChain) -> TokenStream {
         &jacobian_body.statements,
     );
     let rt = quote!(::kinc_runtime);
+    let ik = super::rust_ik::ik_items(chain, analysis, &name);
+    let ik_inherent = &ik.inherent;
+    let ik_trait = &ik.trait_impl;
 
     quote! {
         #[doc = #doc]
@@ -168,7 +179,11 @@ fn chain_items(model: &Model, source: &str, named: &NamedChain) -> TokenStream {
                     *pose = Self::fk_matrix(q);
                 }
             }
+
+            #ik_inherent
         }
+
+        #ik_trait
 
         impl #rt::Kinematics<#n> for #name {
             const BASE: &'static str = Self::BASE;
@@ -450,7 +465,8 @@ impl Emitter<'_> {
 }
 
 /// A float literal (negative values as a negated literal; non-finite values as constants).
-fn float(x: f64) -> TokenStream {
+pub(crate) fn float(x: f64) -> TokenStream {
+    let x = if x == 0.0 { 0.0 } else { x };
     if x.is_nan() {
         quote!(f64::NAN)
     } else if x == f64::INFINITY {
@@ -499,24 +515,37 @@ fn space_items(code: &str) -> String {
     out
 }
 
-/// Turns the `kinc_comment!("...");` markers that survive formatting into `// ...` comments.
+/// Turns the `kinc_comment!("...");` markers that survive formatting into `// ...` comments
+/// (prettyplease may have split a long marker over several lines).
 fn restore_comments(code: &str) -> String {
     let mut out = String::with_capacity(code.len());
-    for line in code.lines() {
+    let mut lines = code.lines();
+    while let Some(line) = lines.next() {
         let trimmed = line.trim_start();
-        match trimmed
-            .strip_prefix("kinc_comment!(\"")
-            .and_then(|rest| rest.strip_suffix("\");"))
-        {
-            Some(text) => {
-                let indent = &line[..line.len() - trimmed.len()];
-                let text = text.replace("\\\"", "\"").replace("\\\\", "\\");
-                out.push_str(indent);
-                out.push_str("// ");
-                out.push_str(&text);
+        let indent = &line[..line.len() - trimmed.len()];
+        let Some(rest) = trimmed.strip_prefix("kinc_comment!(") else {
+            out.push_str(line);
+            out.push('\n');
+            continue;
+        };
+        // Gather the marker up to its closing `);`.
+        let mut marker = rest.to_string();
+        while !marker.trim_end().ends_with(");") {
+            match lines.next() {
+                Some(next) => marker.push_str(next.trim()),
+                None => break,
             }
-            None => out.push_str(line),
         }
+        let text = marker
+            .trim()
+            .trim_end_matches(");")
+            .trim()
+            .trim_start_matches('"')
+            .trim_end_matches('"');
+        let text = text.replace("\\\"", "\"").replace("\\\\", "\\");
+        out.push_str(indent);
+        out.push_str("// ");
+        out.push_str(&text);
         out.push('\n');
     }
     out

@@ -105,8 +105,8 @@ impl Geometry {
             (Some(f), true) => {
                 if is_point {
                     // o_f + R_f·(x − o_f)
-                    let rel = V::sub(v, V::c(f.point));
-                    V::add(
+                    let rel = V::minus(v, V::c(f.point));
+                    V::plus(
                         V::c(f.point),
                         V::joint(V::c(f.direction), self.free_register, false, rel),
                     )
@@ -159,7 +159,7 @@ impl Geometry {
     /// `P·X` for a zero-pose point `X` (an expression): `p_target + R_P·(X − t_tip(0))`.
     pub fn apply_p(&self, x: V) -> V {
         let tip = self.tip_side_point(self.tip.translation);
-        V::add(V::TargetPosition, self.rot_p(V::sub(x, tip)))
+        V::plus(V::TargetPosition, self.rot_p(V::minus(x, tip)))
     }
 
     /// The zero-pose tip point.
@@ -212,14 +212,14 @@ fn rotated(g: &Geometry, j: usize, inverse: bool, v: V) -> V {
 
 /// `M_j⁻¹·x = o_j + R(h_j, −θ_j)·(x − o_j)` for a solved revolute joint `j`.
 fn unmove(g: &Geometry, j: usize, x: V) -> V {
-    V::add(g.o(j), rotated(g, j, true, V::sub(x, g.o(j))))
+    V::plus(g.o(j), rotated(g, j, true, V::minus(x, g.o(j))))
 }
 
 /// `M_j·x`.
 fn move_point(g: &Geometry, j: usize, x: V) -> V {
     match g.lines[j].kind {
-        MotionKind::Rotate => V::add(g.o(j), rotated(g, j, false, V::sub(x, g.o(j)))),
-        MotionKind::Translate => V::add(x, V::Scaled(Box::new(S::Theta(j)), Box::new(g.h(j)))),
+        MotionKind::Rotate => V::plus(g.o(j), rotated(g, j, false, V::minus(x, g.o(j)))),
+        MotionKind::Translate => V::plus(x, V::Scaled(Box::new(S::Theta(j)), Box::new(g.h(j)))),
     }
 }
 
@@ -233,42 +233,42 @@ pub(crate) fn wrist_position(g: &Geometry, b: &mut Builder, position: Position, 
             b.push(Step::Sp4 {
                 theta: 0,
                 h: h1.clone(),
-                p: V::sub(w.clone(), o0.clone()),
-                k: V::neg(h0),
-                d: S::dot(h1.clone(), V::sub(wrist.clone(), o0)),
+                p: V::minus(w.clone(), o0.clone()),
+                k: V::negated(h0),
+                d: S::dot(h1.clone(), V::minus(wrist.clone(), o0)),
             });
             let v = b.keep(unmove(g, 0, w));
             // ‖M2 W − o1‖ = ‖v − o1‖
             b.push(Step::Sp3 {
                 theta: 2,
-                p1: V::sub(wrist.clone(), o2.clone()),
-                p2: V::sub(o1.clone(), o2),
+                p1: V::minus(wrist.clone(), o2.clone()),
+                p2: V::minus(o1.clone(), o2),
                 k: h2,
-                d: S::norm(V::sub(v.clone(), o1.clone())),
+                d: S::norm(V::minus(v.clone(), o1.clone())),
             });
             let y = b.keep(move_point(g, 2, wrist));
             b.push(Step::Sp1 {
                 theta: 1,
-                p1: V::sub(y, o1.clone()),
-                p2: V::sub(v, o1),
+                p1: V::minus(y, o1.clone()),
+                p2: V::minus(v, o1),
                 k: h1,
             });
         }
         Position::IntersectingShoulder | Position::PrismaticReach => {
             // ‖M2 W − O‖ = ‖w − O‖ with O = o0 = o1.
-            let d = S::norm(V::sub(w.clone(), o0.clone()));
+            let d = S::norm(V::minus(w.clone(), o0.clone()));
             if position == Position::PrismaticReach {
                 b.push(Step::LineSphere {
                     theta: 2,
-                    a: V::sub(wrist.clone(), o0.clone()),
+                    a: V::minus(wrist.clone(), o0.clone()),
                     h: h2,
                     d,
                 });
             } else {
                 b.push(Step::Sp3 {
                     theta: 2,
-                    p1: V::sub(wrist.clone(), o2.clone()),
-                    p2: V::sub(o0.clone(), o2),
+                    p1: V::minus(wrist.clone(), o2.clone()),
+                    p2: V::minus(o0.clone(), o2),
                     k: h2,
                     d,
                 });
@@ -277,10 +277,10 @@ pub(crate) fn wrist_position(g: &Geometry, b: &mut Builder, position: Position, 
             // R(h1, θ1)(y − O) = R(−h0, θ0)(w − O)
             b.push(Step::Sp2 {
                 theta: [1, 0],
-                p1: V::sub(y, o0.clone()),
-                p2: V::sub(w, o0),
+                p1: V::minus(y, o0.clone()),
+                p2: V::minus(w, o0),
                 k1: h1,
-                k2: V::neg(h0),
+                k2: V::negated(h0),
             });
         }
         Position::ParallelShoulder => {
@@ -288,23 +288,23 @@ pub(crate) fn wrist_position(g: &Geometry, b: &mut Builder, position: Position, 
             b.push(Step::Sp4 {
                 theta: 2,
                 h: h0.clone(),
-                p: V::sub(wrist.clone(), o2.clone()),
+                p: V::minus(wrist.clone(), o2.clone()),
                 k: h2,
-                d: S::dot(h0.clone(), V::sub(w.clone(), o2)),
+                d: S::dot(h0.clone(), V::minus(w.clone(), o2)),
             });
             let y = b.keep(move_point(g, 2, wrist));
             b.push(Step::Sp3 {
                 theta: 1,
-                p1: V::sub(y.clone(), o1.clone()),
-                p2: V::sub(o0.clone(), o1),
+                p1: V::minus(y.clone(), o1.clone()),
+                p2: V::minus(o0.clone(), o1),
                 k: h1,
-                d: S::norm(V::sub(w.clone(), o0.clone())),
+                d: S::norm(V::minus(w.clone(), o0.clone())),
             });
             let z = b.keep(move_point(g, 1, y));
             b.push(Step::Sp1 {
                 theta: 0,
-                p1: V::sub(z, o0.clone()),
-                p2: V::sub(w, o0),
+                p1: V::minus(z, o0.clone()),
+                p2: V::minus(w, o0),
                 k: h0,
             });
         }
@@ -312,19 +312,19 @@ pub(crate) fn wrist_position(g: &Geometry, b: &mut Builder, position: Position, 
             // ‖M0⁻¹ w − Q‖ = ‖W − Q‖ with Q = o1 = o2.
             b.push(Step::Sp3 {
                 theta: 0,
-                p1: V::sub(w.clone(), o0.clone()),
-                p2: V::sub(o1.clone(), o0),
-                k: V::neg(h0),
-                d: S::norm(V::sub(wrist.clone(), o1.clone())),
+                p1: V::minus(w.clone(), o0.clone()),
+                p2: V::minus(o1.clone(), o0),
+                k: V::negated(h0),
+                d: S::norm(V::minus(wrist.clone(), o1.clone())),
             });
             let v = b.keep(unmove(g, 0, w));
             // R(h2, θ2)(W − Q) = R(−h1, θ1)(v − Q)
             b.push(Step::Sp2 {
                 theta: [2, 1],
-                p1: V::sub(wrist, o1.clone()),
-                p2: V::sub(v, o1),
+                p1: V::minus(wrist, o1.clone()),
+                p2: V::minus(v, o1),
                 k1: h2,
-                k2: V::neg(h1),
+                k2: V::negated(h1),
             });
         }
     }
@@ -369,7 +369,7 @@ pub(crate) fn wrist_orientation(g: &Geometry, b: &mut Builder) {
         theta: 5,
         p1: rotated(g, 4, true, h3),
         p2: c,
-        k: V::neg(h5),
+        k: V::negated(h5),
     });
 }
 
@@ -382,9 +382,9 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: V) {
     b.push(Step::Sp4 {
         theta: 0,
         h: h.clone(),
-        p: V::sub(x.clone(), o0.clone()),
-        k: V::neg(h0),
-        d: S::dot(h.clone(), V::sub(x_point.clone(), o0)),
+        p: V::minus(x.clone(), o0.clone()),
+        k: V::negated(h0),
+        d: S::dot(h.clone(), V::minus(x_point.clone(), o0)),
     });
     // hᵀ R_0ᵀ R_P h5 = hᵀ R_4 h5
     b.push(Step::Sp4 {
@@ -399,7 +399,7 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: V) {
         theta: 5,
         p1: rotated(g, 4, true, h.clone()),
         p2: g.unrot_p(rotated(g, 0, false, h.clone())),
-        k: V::neg(h5),
+        k: V::negated(h5),
     });
     // φ with R(h, φ) = R_0ᵀ R_P R_5ᵀ R_4ᵀ, from a vector not along h.
     let u = V::c(least_aligned(&g.lines[1].direction));
@@ -417,22 +417,22 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: V) {
     });
     // M_1 M_2 o_3 = M_0⁻¹ x − R(h, φ)(X − o_3)
     let v = unmove(g, 0, x);
-    let target = b.keep(V::sub(
+    let target = b.keep(V::minus(
         v,
-        V::joint(h.clone(), phi, false, V::sub(x_point, o3.clone())),
+        V::joint(h.clone(), phi, false, V::minus(x_point, o3.clone())),
     ));
     b.push(Step::Sp3 {
         theta: 2,
-        p1: V::sub(o3.clone(), o2.clone()),
-        p2: V::sub(o1.clone(), o2),
+        p1: V::minus(o3.clone(), o2.clone()),
+        p2: V::minus(o1.clone(), o2),
         k: g.h(2),
-        d: S::norm(V::sub(target.clone(), o1.clone())),
+        d: S::norm(V::minus(target.clone(), o1.clone())),
     });
     let y = b.keep(move_point(g, 2, o3));
     b.push(Step::Sp1 {
         theta: 1,
-        p1: V::sub(y, o1.clone()),
-        p2: V::sub(target, o1),
+        p1: V::minus(y, o1.clone()),
+        p2: V::minus(target, o1),
         k: h,
     });
     // θ3 = σ3 (φ − θ1 − σ2 θ2)
@@ -440,8 +440,8 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: V) {
     let sigma = |j: usize| g.lines[j].direction.dot(&reference).signum();
     let value = S::times(
         sigma(3),
-        S::sub(
-            S::sub(S::Theta(phi), S::Theta(1)),
+        S::minus(
+            S::minus(S::Theta(phi), S::Theta(1)),
             S::times(sigma(2), S::Theta(2)),
         ),
     );
@@ -476,13 +476,13 @@ pub(crate) fn planar_position(
         match kind(0) {
             MotionKind::Rotate => b.push(Step::Sp1 {
                 theta: 0,
-                p1: V::sub(x, g.o(0)),
-                p2: V::sub(target, g.o(0)),
+                p1: V::minus(x, g.o(0)),
+                p2: V::minus(target, g.o(0)),
                 k: g.h(0),
             }),
             MotionKind::Translate => b.push(Step::Assign {
                 theta: 0,
-                value: S::dot(g.h(0), V::sub(target, x)),
+                value: S::dot(g.h(0), V::minus(target, x)),
                 angle: false,
             }),
         }
@@ -494,16 +494,16 @@ pub(crate) fn planar_position(
             // The seed's Figure 4.12: the elbow from the distance, then the shoulder.
             b.push(Step::Sp3 {
                 theta: 1,
-                p1: V::sub(x.clone(), o1.clone()),
-                p2: V::sub(o0.clone(), o1.clone()),
+                p1: V::minus(x.clone(), o1.clone()),
+                p2: V::minus(o0.clone(), o1.clone()),
                 k: h1,
-                d: S::norm(V::sub(target.clone(), o0.clone())),
+                d: S::norm(V::minus(target.clone(), o0.clone())),
             });
             let y = b.keep(move_point(g, 1, x));
             b.push(Step::Sp1 {
                 theta: 0,
-                p1: V::sub(y, o0.clone()),
-                p2: V::sub(target, o0),
+                p1: V::minus(y, o0.clone()),
+                p2: V::minus(target, o0),
                 k: h0,
             });
         }
@@ -511,15 +511,15 @@ pub(crate) fn planar_position(
             // ‖target − h0·t − o1‖ = ‖x − o1‖
             b.push(Step::LineSphere {
                 theta: 0,
-                a: V::sub(target.clone(), o1.clone()),
-                h: V::neg(h0.clone()),
-                d: S::norm(V::sub(x.clone(), o1.clone())),
+                a: V::minus(target.clone(), o1.clone()),
+                h: V::negated(h0.clone()),
+                d: S::norm(V::minus(x.clone(), o1.clone())),
             });
-            let reached = V::sub(target, V::Scaled(Box::new(S::Theta(0)), Box::new(h0)));
+            let reached = V::minus(target, V::Scaled(Box::new(S::Theta(0)), Box::new(h0)));
             b.push(Step::Sp1 {
                 theta: 1,
-                p1: V::sub(x, o1.clone()),
-                p2: V::sub(reached, o1),
+                p1: V::minus(x, o1.clone()),
+                p2: V::minus(reached, o1),
                 k: h1,
             });
         }
@@ -527,15 +527,15 @@ pub(crate) fn planar_position(
             // ‖x + h1·t − o0‖ = ‖target − o0‖
             b.push(Step::LineSphere {
                 theta: 1,
-                a: V::sub(x.clone(), o0.clone()),
+                a: V::minus(x.clone(), o0.clone()),
                 h: h1.clone(),
-                d: S::norm(V::sub(target.clone(), o0.clone())),
+                d: S::norm(V::minus(target.clone(), o0.clone())),
             });
-            let slid = V::add(x, V::Scaled(Box::new(S::Theta(1)), Box::new(h1)));
+            let slid = V::plus(x, V::Scaled(Box::new(S::Theta(1)), Box::new(h1)));
             b.push(Step::Sp1 {
                 theta: 0,
-                p1: V::sub(slid, o0.clone()),
-                p2: V::sub(target, o0),
+                p1: V::minus(slid, o0.clone()),
+                p2: V::minus(target, o0),
                 k: h0,
             });
         }
@@ -546,7 +546,7 @@ pub(crate) fn planar_position(
             let d1 = a.cross(normal);
             let d0 = d0 / d0.dot(&a);
             let d1 = d1 / d1.dot(&c);
-            let offset = b.keep(V::sub(target, x));
+            let offset = b.keep(V::minus(target, x));
             b.push(Step::Assign {
                 theta: 0,
                 value: S::dot(V::c(d0), offset.clone()),
@@ -564,8 +564,8 @@ pub(crate) fn planar_position(
 /// The plane projection of `p` through the zero-pose point `x`: `p − n·(n·(p − x))`.
 pub(crate) fn project(p: V, x: V, normal: &Vector3<f64>) -> V {
     let n = V::c(*normal);
-    let offset = S::dot(n.clone(), V::sub(p.clone(), x));
-    V::sub(p, V::Scaled(Box::new(offset), Box::new(n)))
+    let offset = S::dot(n.clone(), V::minus(p.clone(), x));
+    V::minus(p, V::Scaled(Box::new(offset), Box::new(n)))
 }
 
 /// The angle `φ` of `R_P` about `normal`, into a fresh register.
@@ -594,7 +594,7 @@ pub(crate) fn angle_remainder(
     let mut value = S::Theta(phi);
     for j in 0..last {
         if g.lines[j].kind == MotionKind::Rotate {
-            value = S::sub(value, S::times(sigma(j), S::Theta(j)));
+            value = S::minus(value, S::times(sigma(j), S::Theta(j)));
         }
     }
     b.push(Step::Assign {
@@ -620,6 +620,13 @@ pub fn planar_task(normal: &Vector3<f64>, rotation: bool) -> Task {
         rows,
         count: if rotation { 3 } else { 2 },
     }
+}
+
+/// The rotation about `normal` alone (a pan joint whose frame sits on its axis).
+pub fn rotation_task(normal: &Vector3<f64>) -> Task {
+    let mut rows = [[0.0; 6]; 6];
+    rows[0][3..].copy_from_slice(normal.as_slice());
+    Task { rows, count: 1 }
 }
 
 /// The SCARA task: position and rotation about the axis.

@@ -238,14 +238,27 @@ fn planar(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
     }
     let g = Geometry::new(&ideal, None);
     let mut b = Builder::new(g.free_register + 1);
-    let task = if n == 3 {
-        // The wrist point on the last axis, then the orientation.
-        let x = g.o(2);
-        let w = b.keep(classes::project(g.apply_p(x.clone()), x.clone(), &normal));
-        classes::planar_position(&g, &mut b, 2, x, w, &normal);
+    // With the tip on the last revolute axis (or three joints), the point on that axis is
+    // placed by the joints before it and the last joint sets the orientation: a planar pose.
+    let last = n - 1;
+    let tip_on_last_axis = ideal.lines[last].kind == MotionKind::Rotate && {
+        let l = &ideal.lines[last];
+        let d = ideal.tip.translation - l.point;
+        (d - l.direction * l.direction.dot(&d)).norm() <= DISTANCE_TOLERANCE * ideal.reach()
+    };
+    let task = if n == 3 || tip_on_last_axis {
+        let x = g.o(last);
+        if last > 0 {
+            let w = b.keep(classes::project(g.apply_p(x.clone()), x.clone(), &normal));
+            classes::planar_position(&g, &mut b, last, x, w, &normal);
+        }
         let phi = classes::planar_angle(&g, &mut b, &normal);
-        classes::angle_remainder(&g, &mut b, phi, 2, &normal);
-        classes::planar_task(&normal, true)
+        classes::angle_remainder(&g, &mut b, phi, last, &normal);
+        if last == 0 {
+            classes::rotation_task(&normal)
+        } else {
+            classes::planar_task(&normal, true)
+        }
     } else {
         let x = g.tip_point();
         let target = b.keep(classes::project(
@@ -311,11 +324,11 @@ fn scara(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         theta: 2,
         value: plan::S::times(
             1.0 / along,
-            plan::S::dot(plan::V::c(normal), plan::V::sub(u.clone(), x.clone())),
+            plan::S::dot(plan::V::c(normal), plan::V::minus(u.clone(), x.clone())),
         ),
         angle: false,
     });
-    let lowered = b.keep(plan::V::sub(
+    let lowered = b.keep(plan::V::minus(
         u,
         plan::V::Scaled(Box::new(plan::S::Theta(2)), Box::new(g.h(2))),
     ));
@@ -587,6 +600,27 @@ pub struct Solver<'a> {
 
 /// Restart seeds for the numeric solver.
 pub const NUMERIC_SEEDS: usize = 24;
+
+/// The numeric solver's restart seeds for joints with these limits (see
+/// [`kinc_runtime::ik::seeds`]).
+pub fn numeric_seeds(lower: &[f64], upper: &[f64], revolute: &[bool]) -> Vec<Vec<f64>> {
+    fn seeds_n<const N: usize>(lower: &[f64], upper: &[f64], revolute: &[bool]) -> Vec<Vec<f64>> {
+        let lower: [f64; N] = std::array::from_fn(|i| lower[i]);
+        let upper: [f64; N] = std::array::from_fn(|i| upper[i]);
+        let revolute: [bool; N] = std::array::from_fn(|i| revolute[i]);
+        let seeds: [[f64; N]; NUMERIC_SEEDS] = kinc_runtime::ik::seeds(&lower, &upper, &revolute);
+        seeds.iter().map(|s| s.to_vec()).collect()
+    }
+    macro_rules! dispatch {
+        ($($n:literal),*) => {
+            match lower.len().min(upper.len()).min(revolute.len()) {
+                $($n => seeds_n::<$n>(lower, upper, revolute),)*
+                _ => Vec::new(),
+            }
+        };
+    }
+    dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+}
 
 impl<'a> Solver<'a> {
     /// A solver for `chain` with its `analysis`.

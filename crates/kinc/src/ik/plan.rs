@@ -99,7 +99,7 @@ impl V {
     }
 
     /// `a + b`, folded when both are constant.
-    pub fn add(a: V, b: V) -> V {
+    pub fn plus(a: V, b: V) -> V {
         match (a.constant(), b.constant()) {
             (Some(x), Some(y)) => V::Const(x + y),
             (_, Some(y)) if y == Vector3::zeros() => a,
@@ -109,7 +109,7 @@ impl V {
     }
 
     /// `a - b`, folded when both are constant.
-    pub fn sub(a: V, b: V) -> V {
+    pub fn minus(a: V, b: V) -> V {
         match (a.constant(), b.constant()) {
             (Some(x), Some(y)) => V::Const(x - y),
             (_, Some(y)) if y == Vector3::zeros() => a,
@@ -128,8 +128,14 @@ impl V {
         }
     }
 
-    /// `R(axis, θ) · v` (or `-θ` when `inverse`).
+    /// `R(axis, θ) · v` (or `-θ` when `inverse`); a zero vector, or a constant vector along a
+    /// constant axis, is left as it is.
     pub fn joint(axis: V, theta: usize, inverse: bool, v: V) -> V {
+        match (axis.constant(), v.constant()) {
+            (_, Some(x)) if x == Vector3::zeros() => return v,
+            (Some(k), Some(x)) if k.cross(&x).norm() <= 1e-15 * x.norm() => return v,
+            _ => {}
+        }
         V::Joint {
             axis: Box::new(axis),
             theta,
@@ -138,21 +144,48 @@ impl V {
         }
     }
 
-    /// `R_target · v`.
+    /// `R_target · v` (zero stays zero).
     pub fn rotate(v: V) -> V {
+        if v.constant() == Some(Vector3::zeros()) {
+            return v;
+        }
         V::TargetRotate(Box::new(v))
     }
 
-    /// `R_targetᵀ · v`.
+    /// `R_targetᵀ · v` (zero stays zero).
     pub fn unrotate(v: V) -> V {
+        if v.constant() == Some(Vector3::zeros()) {
+            return v;
+        }
         V::TargetUnrotate(Box::new(v))
     }
 
     /// `-v`.
-    pub fn neg(v: V) -> V {
+    pub fn negated(v: V) -> V {
         match v.constant() {
             Some(x) => V::Const(-x),
-            None => V::sub(V::Const(Vector3::zeros()), v),
+            None => V::minus(V::Const(Vector3::zeros()), v),
+        }
+    }
+
+    /// Calls `f` on this expression and every vector expression inside it.
+    pub fn visit(&self, f: &mut impl FnMut(&V)) {
+        f(self);
+        match self {
+            V::Const(_) | V::TargetPosition | V::Reg(_) => {}
+            V::TargetRotate(v) | V::TargetUnrotate(v) | V::MatMul(_, v) => v.visit(f),
+            V::Joint { axis, v, .. } => {
+                axis.visit(f);
+                v.visit(f);
+            }
+            V::Add(a, b) | V::Sub(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+            V::Scaled(s, v) => {
+                s.visit(f);
+                v.visit(f);
+            }
         }
     }
 
@@ -171,6 +204,23 @@ impl V {
 }
 
 impl S {
+    /// Calls `f` on every vector expression inside this scalar.
+    pub fn visit(&self, f: &mut impl FnMut(&V)) {
+        match self {
+            S::Const(_) | S::Theta(_) => {}
+            S::Dot(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+            S::Norm(v) => v.visit(f),
+            S::Add(a, b) | S::Sub(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+            S::Times(_, a) => a.visit(f),
+        }
+    }
+
     /// `a · b`, folded when both are constant.
     pub fn dot(a: V, b: V) -> S {
         match (a.constant(), b.constant()) {
@@ -188,7 +238,7 @@ impl S {
     }
 
     /// `a + b`.
-    pub fn add(a: S, b: S) -> S {
+    pub fn plus(a: S, b: S) -> S {
         match (&a, &b) {
             (S::Const(x), S::Const(y)) => S::Const(x + y),
             (_, S::Const(y)) if *y == 0.0 => a,
@@ -198,7 +248,7 @@ impl S {
     }
 
     /// `a - b`.
-    pub fn sub(a: S, b: S) -> S {
+    pub fn minus(a: S, b: S) -> S {
         match (&a, &b) {
             (S::Const(x), S::Const(y)) => S::Const(x - y),
             (_, S::Const(y)) if *y == 0.0 => a,
@@ -311,6 +361,28 @@ pub enum Step {
 }
 
 impl Step {
+    /// Calls `f` on every vector expression of the step.
+    pub fn visit(&self, f: &mut impl FnMut(&V)) {
+        match self {
+            Step::Let { value, .. } => value.visit(f),
+            Step::Sp1 { p1, p2, k, .. } => [p1, p2, k].iter().for_each(|v| v.visit(f)),
+            Step::Sp2 { p1, p2, k1, k2, .. } => [p1, p2, k1, k2].iter().for_each(|v| v.visit(f)),
+            Step::Sp3 { p1, p2, k, d, .. } => {
+                [p1, p2, k].iter().for_each(|v| v.visit(f));
+                d.visit(f);
+            }
+            Step::Sp4 { h, p, k, d, .. } => {
+                [h, p, k].iter().for_each(|v| v.visit(f));
+                d.visit(f);
+            }
+            Step::LineSphere { a, h, d, .. } => {
+                [a, h].iter().for_each(|v| v.visit(f));
+                d.visit(f);
+            }
+            Step::Assign { value, .. } => value.visit(f),
+        }
+    }
+
     /// The most solutions the step can branch into.
     pub fn branching(&self) -> usize {
         match self {
