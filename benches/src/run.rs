@@ -34,7 +34,7 @@ pub const IK_GEO: &str = "ik-geo 0.1";
 pub const K_IK: &str = "k 0.32 JacobianIkSolver";
 
 /// The IK solvers in report order, with whether each returns all solutions. kinc's own
-/// ([`GENERATED`]) comes first; it is measured once the generated types have `ik`.
+/// ([`GENERATED`], the generated `ik_matrix`) comes first.
 pub const IK_SOLVERS: [(&str, bool); 4] = [
     (GENERATED, true),
     (OPW, true),

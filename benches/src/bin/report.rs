@@ -301,7 +301,9 @@ fn report(
             "> **Preliminary run.** Other processes kept the machine busy while this ran \
              ({} CPUs' worth of other work on average, on {cpus} logical CPUs; load average \
              1/5/15 min {} at the start, {} at the end). The figures below are noisy: they show \
-             orders of magnitude, not final numbers. Rerun on an idle machine before quoting them.\n",
+             orders of magnitude, not final numbers; ratios between libraries measured in the \
+             same run are steadier than the absolute times. Rerun on an idle machine before \
+             quoting them.\n",
             others.map_or_else(|| "an unknown amount".to_string(), |x| format!("{x:.2}")),
             load("load_start"),
             load("load_end"),
@@ -350,6 +352,12 @@ fn report(
         "  cargo run -p kinc-bench --release{feature_flag} --bin report"
     );
     let _ = writeln!(md, "  ```\n");
+    let _ = writeln!(
+        md,
+        "  The report also times the tests crate's build, in its own target directory \
+         (`{COMPILE_TARGET}`, dependencies built first, untimed); `-- --skip-compile-time` reuses \
+         the last measurement."
+    );
     let _ = writeln!(
         md,
         "* Method: criterion 0.8, {} s warm-up and {} s of measurement per benchmark, 100 \
@@ -492,7 +500,7 @@ fn report(
             .keys()
             .all(|(g, f, _)| !(g == GROUP_IK && f == GENERATED));
         let suffix = if pending {
-            " (kinc's IK is not generated yet)"
+            " (kinc's IK was not measured)"
         } else {
             ""
         };
@@ -785,7 +793,9 @@ the IK peers' solutions must reach their poses.
   cargo run   -p kinc-bench --release --features ik-geo --bin report
   ```
 
-  The `nlopt` crate links its own static build and does not need the system `libnlopt-dev`.
+  The `nlopt` crate links its own static build: the system `libnlopt-dev` is not needed (it
+  was installed here at first, then removed, and the feature still builds and passes its
+  tests).
 
 "#;
 
