@@ -2,7 +2,7 @@
 //! every shipped robot.
 
 use kinc::geom::Frame;
-use kinc_runtime::Kinematics;
+use kinc_runtime::{InverseKinematics, Kinematics};
 use kinc_tests::{ChainVisitor, random_configuration, rng, workspace_root};
 
 /// Random configurations per chain.
@@ -33,7 +33,7 @@ impl NumericCheck {
 }
 
 impl ChainVisitor for NumericCheck {
-    fn visit<K: Kinematics<N>, const N: usize>(&mut self, robot_file: &str) {
+    fn visit<K: InverseKinematics<N>, const N: usize>(&mut self, robot_file: &str) {
         self.chains += 1;
         let model = kinc::front::load(workspace_root().join(robot_file))
             .model

@@ -1,6 +1,7 @@
 //! kinc's integration tests, compiled as one test binary.
 mod corpus;
 mod generated;
+mod ik;
 mod robots;
 mod seed;
 mod snapshots;

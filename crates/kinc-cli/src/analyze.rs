@@ -112,11 +112,11 @@ pub fn run(request: &Args) -> Result<(), Failure> {
             json!({"bits": bits, "tick": tick, "resolution": axes(c.encoder_resolution(tick))});
     }
     match request.format {
-        Format::Json => println!(
+        Format::Json => say!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
         ),
-        Format::Text => print!("{}", text(&report)),
+        Format::Text => say_raw!("{}", text(&report)),
     }
     Ok(())
 }

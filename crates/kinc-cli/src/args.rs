@@ -64,140 +64,16 @@ pub fn values(text: &str) -> Result<Vec<f64>, String> {
         .collect()
 }
 
-/// Evaluates `+ - * /`, parentheses, numbers, `pi` and `deg` (π/180): `pi/4`, `-0.5*pi`,
-/// `30*deg`.
+/// Evaluates a number or an arithmetic expression: `0.5`, `pi/4`, `-0.5*pi`, `deg(30)`
+/// (serde-saphyr's robotics expressions, the same as in robot files).
 pub fn expression(text: &str) -> Result<f64, String> {
-    let tokens = tokenize(text)?;
-    let mut parser = Parser { tokens, at: 0 };
-    let value = parser.sum()?;
-    if parser.at != parser.tokens.len() {
-        return Err(format!(
-            "unexpected `{}` in `{text}`",
-            parser.tokens[parser.at]
-        ));
-    }
+    let options = serde_saphyr::options! { angle_conversions: true };
+    let value: f64 = serde_saphyr::from_str_with_options(text, options)
+        .map_err(|_| format!("`{text}` is not a number (write e.g. 0.5, pi/4 or deg(30))"))?;
     if !value.is_finite() {
         return Err(format!("`{text}` is not a finite number"));
     }
     Ok(value)
-}
-
-fn tokenize(text: &str) -> Result<Vec<String>, String> {
-    let mut tokens = Vec::new();
-    let chars: Vec<char> = text.chars().collect();
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i];
-        if c.is_whitespace() {
-            i += 1;
-        } else if "+-*/()".contains(c) {
-            tokens.push(c.to_string());
-            i += 1;
-        } else if c.is_ascii_digit() || c == '.' {
-            let start = i;
-            while i < chars.len()
-                && (chars[i].is_ascii_digit()
-                    || chars[i] == '.'
-                    || chars[i] == 'e'
-                    || chars[i] == 'E'
-                    || ((chars[i] == '-' || chars[i] == '+') && matches!(chars[i - 1], 'e' | 'E')))
-            {
-                i += 1;
-            }
-            tokens.push(chars[start..i].iter().collect());
-        } else if c.is_ascii_alphabetic() {
-            let start = i;
-            while i < chars.len() && chars[i].is_ascii_alphanumeric() {
-                i += 1;
-            }
-            tokens.push(chars[start..i].iter().collect());
-        } else {
-            return Err(format!("unexpected `{c}`"));
-        }
-    }
-    if tokens.is_empty() {
-        return Err("empty value".into());
-    }
-    Ok(tokens)
-}
-
-struct Parser {
-    tokens: Vec<String>,
-    at: usize,
-}
-
-impl Parser {
-    fn peek(&self) -> Option<&str> {
-        self.tokens.get(self.at).map(String::as_str)
-    }
-
-    fn sum(&mut self) -> Result<f64, String> {
-        let mut value = self.product()?;
-        while let Some(op @ ("+" | "-")) = self.peek() {
-            let plus = op == "+";
-            self.at += 1;
-            let rhs = self.product()?;
-            value = if plus { value + rhs } else { value - rhs };
-        }
-        Ok(value)
-    }
-
-    fn product(&mut self) -> Result<f64, String> {
-        let mut value = self.unary()?;
-        loop {
-            match self.peek() {
-                Some("*") => {
-                    self.at += 1;
-                    value *= self.unary()?;
-                }
-                Some("/") => {
-                    self.at += 1;
-                    value /= self.unary()?;
-                }
-                // Juxtaposition: `3pi/4`.
-                Some(t) if t.chars().next().is_some_and(|c| c.is_ascii_alphabetic()) => {
-                    value *= self.unary()?;
-                }
-                _ => return Ok(value),
-            }
-        }
-    }
-
-    fn unary(&mut self) -> Result<f64, String> {
-        match self.peek() {
-            Some("-") => {
-                self.at += 1;
-                Ok(-self.unary()?)
-            }
-            Some("+") => {
-                self.at += 1;
-                self.unary()
-            }
-            _ => self.atom(),
-        }
-    }
-
-    fn atom(&mut self) -> Result<f64, String> {
-        let Some(token) = self.tokens.get(self.at).cloned() else {
-            return Err("the value ends too early".into());
-        };
-        self.at += 1;
-        match token.as_str() {
-            "(" => {
-                let value = self.sum()?;
-                if self.peek() != Some(")") {
-                    return Err("missing `)`".into());
-                }
-                self.at += 1;
-                Ok(value)
-            }
-            "pi" | "PI" => Ok(std::f64::consts::PI),
-            "deg" => Ok(std::f64::consts::PI / 180.0),
-            t => t
-                .parse::<f64>()
-                .map_err(|_| format!("`{t}` is not a number (write e.g. 0.5, pi/4 or 30*deg)")),
-        }
-    }
 }
 
 /// A number for JSON: `null` when it is not finite.
@@ -252,10 +128,10 @@ mod tests {
     fn expressions() {
         assert_eq!(expression("pi/4"), Ok(PI / 4.0));
         assert_eq!(expression("-0.5*pi"), Ok(-0.5 * PI));
-        assert_eq!(expression("3pi/4"), Ok(3.0 * PI / 4.0));
+        assert_eq!(expression("3*pi/4"), Ok(3.0 * PI / 4.0));
         assert_eq!(expression("1e-3"), Ok(1e-3));
         assert_eq!(expression("(1+2)*3"), Ok(9.0));
-        assert_eq!(expression("90deg"), Ok(PI / 2.0));
+        assert!((expression("deg(90)").unwrap_or(0.0) - PI / 2.0).abs() < 1e-15);
         assert!(expression("pi/0").is_err());
         assert!(expression("x").is_err());
         assert!(expression("1 2").is_err());

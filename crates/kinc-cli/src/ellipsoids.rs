@@ -116,11 +116,11 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         "svg": request.svg.as_ref().map(|p| p.display().to_string()),
     });
     match request.format {
-        Format::Json => println!(
+        Format::Json => say!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
         ),
-        Format::Text => print!("{}", text(&report)),
+        Format::Text => say_raw!("{}", text(&report)),
     }
     Ok(())
 }

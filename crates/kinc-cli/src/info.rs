@@ -11,11 +11,11 @@ pub fn run(file: &Path, format: Format) -> Result<(), Failure> {
     let model = crate::load_model(file)?;
     let report = report(&model);
     match format {
-        Format::Json => println!(
+        Format::Json => say!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
         ),
-        Format::Text => print!("{}", text(&report)),
+        Format::Text => say_raw!("{}", text(&report)),
     }
     Ok(())
 }
@@ -57,12 +57,23 @@ fn report(model: &Model) -> Value {
         .principal_chains()
         .iter()
         .map(|c| {
+            let ik = kinc::ik::Analysis::of(c);
             json!({
                 "base": c.base,
                 "tip": c.tip,
                 "dof": c.dof(),
                 "joints": c.motions().map(|m| m.joint.as_str()).collect::<Vec<_>>(),
                 "variables": c.variables.iter().map(|v| v.name.as_str()).collect::<Vec<_>>(),
+                "ik": {
+                    "class": ik.class_id(),
+                    "method": ik.method(),
+                    "max_solutions": ik.plan.as_ref().map(|p| p.max_solutions()),
+                    "free_joint": ik.free.map(|f| c.variables[f].name.as_str()),
+                    "relations": ik.relations,
+                    "deviation": ik.deviation,
+                    "steps": ik.plan.as_ref().map(|p| p.steps.iter().filter(|s| !matches!(s, kinc::ik::plan::Step::Let { .. })).map(|s| s.name()).collect::<Vec<_>>()),
+                    "reason": ik.reason,
+                },
             })
         })
         .collect();
@@ -160,6 +171,34 @@ fn text(r: &Value) -> String {
             c["dof"],
             names(&c["variables"])
         );
+        let ik = &c["ik"];
+        let solutions = ik["max_solutions"]
+            .as_u64()
+            .map(|n| format!(", up to {n} solutions"))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "    ik: {} ({}{solutions})",
+            s(&ik["class"]),
+            s(&ik["method"])
+        );
+        if let Some(free) = ik["free_joint"].as_str() {
+            let _ = writeln!(out, "      free joint: {free} (given by the caller)");
+        }
+        for relation in ik["relations"].as_array().into_iter().flatten() {
+            let _ = writeln!(out, "      {}", s(relation));
+        }
+        if ik["method"] == "closed-form" {
+            let _ = writeln!(
+                out,
+                "      largest deviation from the ideal geometry: {:.1e}",
+                ik["deviation"].as_f64().unwrap_or(0.0)
+            );
+            let _ = writeln!(out, "      steps: {}", names(&ik["steps"]));
+        }
+        if let Some(reason) = ik["reason"].as_str() {
+            let _ = writeln!(out, "      why numeric: {reason}");
+        }
     }
     if let Some(frames) = r["frames"].as_array().filter(|f| !f.is_empty()) {
         let _ = writeln!(out, "\nframes");

@@ -3,13 +3,32 @@
 //! ```text
 //! kinc validate robots/ur5e.yaml robots/panda.yaml
 //! kinc info robots/ur5e.yaml --format json
+//! kinc generate robots/ur5e.yaml -o src/ur5e.rs
+//! kinc ik robots/ur5e.yaml --pose 0.4,0.1,0.3,1,0,0,0
 //! ```
 //!
 //! Exit status: 0 on success, 1 when a robot file has an error, 2 on a usage error.
 
+/// Prints a line of command output; a closed pipe (`kinc … | head`) ends the command quietly.
+macro_rules! say {
+    ($($arg:tt)*) => {
+        $crate::emit(::std::format_args!($($arg)*), true)?
+    };
+}
+
+/// Prints command output without a newline (see [`say!`]).
+macro_rules! say_raw {
+    ($($arg:tt)*) => {
+        $crate::emit(::std::format_args!($($arg)*), false)?
+    };
+}
+
 mod analyze;
 mod args;
 mod ellipsoids;
+mod fk;
+mod generate;
+mod ik;
 mod info;
 mod validate;
 mod vision;
@@ -55,6 +74,12 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Generate specialised Rust kinematics (FK, Jacobian, IK) for a robot's chains.
+    Generate(generate::Args),
+    /// Forward kinematics of a chain at a configuration (numeric evaluator).
+    Fk(fk::Args),
+    /// Every inverse kinematics solution of a pose (closed form where one exists).
+    Ik(ik::Args),
     /// Print the JSON Schema of kinc's YAML robot format.
     Schema,
     /// Kinematic conditioning at a configuration: JJᵀ eigen-axes, manipulability, condition
@@ -75,10 +100,10 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Validate { files, format } => validate::run(&files, format),
         Command::Info { file, format } => info::run(&file, format),
-        Command::Schema => {
-            print!("{}", kinc::front::yaml::json_schema());
-            Ok(())
-        }
+        Command::Generate(a) => generate::run(&a),
+        Command::Fk(a) => fk::run(&a),
+        Command::Ik(a) => ik::run(&a),
+        Command::Schema => emit(format_args!("{}", kinc::front::yaml::json_schema()), false),
         Command::Analyze(a) => analyze::run(&a),
         Command::Workspace(a) => workspace::run(&a),
         Command::Ellipsoids(a) => ellipsoids::run(&a),
@@ -88,6 +113,7 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Reported) => ExitCode::from(1),
+        Err(Failure::Closed) => ExitCode::SUCCESS,
         Err(Failure::Usage(message)) => {
             eprintln!("error: {message}");
             ExitCode::from(2)
@@ -102,6 +128,29 @@ enum Failure {
     Reported,
     /// The command line was wrong (exit 2).
     Usage(String),
+    /// Standard output was closed by its reader; stop quietly.
+    Closed,
+}
+
+/// Writes command output to standard output.
+fn emit(args: std::fmt::Arguments<'_>, newline: bool) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    let written = out.write_fmt(args).and_then(|()| {
+        if newline {
+            out.write_all(b"\n")
+        } else {
+            Ok(())
+        }
+    });
+    match written {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(Failure::Closed),
+        Err(e) => {
+            eprintln!("error: cannot write the output: {e}");
+            Err(Failure::Reported)
+        }
+    }
 }
 
 /// Loads a robot file, printing its diagnostics to stderr; fails when it has errors.

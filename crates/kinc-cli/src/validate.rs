@@ -14,18 +14,18 @@ pub fn run(files: &[PathBuf], format: Format) -> Result<(), Failure> {
         match format {
             Format::Json => {
                 for d in &loaded.diagnostics {
-                    println!("{}", d.to_json(&loaded.source.path));
+                    say!("{}", d.to_json(&loaded.source.path));
                 }
             }
             Format::Text => {
-                print!("{}", loaded.render(color));
+                say_raw!("{}", loaded.render(color));
                 let warnings = loaded.diagnostics.iter().filter(|d| !d.is_error()).count();
                 let errors = loaded.diagnostics.len() - warnings;
                 let status = match &loaded.model {
                     Some(model) => format!("ok ({} DOF", model.dof()),
                     None => format!("failed ({errors} error{}", plural(errors)),
                 };
-                println!(
+                say!(
                     "{}: {status}, {warnings} warning{})",
                     loaded.source.path,
                     plural(warnings)

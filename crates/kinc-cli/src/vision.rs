@@ -88,14 +88,15 @@ fn view(
     CameraView::new(model, camera, frame, positions).map_err(|e| Failure::Usage(e.to_string()))
 }
 
-fn print(format: Format, report: &serde_json::Value, text: String) {
+fn print(format: Format, report: &serde_json::Value, text: String) -> Result<(), Failure> {
     match format {
-        Format::Json => println!(
+        Format::Json => say!(
             "{}",
             serde_json::to_string_pretty(report).unwrap_or_default()
         ),
-        Format::Text => print!("{text}"),
+        Format::Text => say_raw!("{text}"),
     }
+    Ok(())
 }
 
 /// Projects a point into a camera.
@@ -143,7 +144,7 @@ pub fn project(request: &ProjectArgs) -> Result<(), Failure> {
             "off the image"
         }
     );
-    print(request.format, &report, text);
+    print(request.format, &report, text)?;
     Ok(())
 }
 
@@ -226,6 +227,6 @@ pub fn triangulate(request: &TriangulateArgs) -> Result<(), Failure> {
             args::text_list(a.direction.iter().copied())
         ));
     }
-    print(request.format, &report, text);
+    print(request.format, &report, text)?;
     Ok(())
 }

@@ -95,15 +95,15 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         "svg": request.svg.as_ref().map(|p| p.display().to_string()),
     });
     match request.format {
-        Format::Json => println!(
+        Format::Json => say!(
             "{}",
             serde_json::to_string_pretty(&report).unwrap_or_default()
         ),
         Format::Text => {
-            println!("robot      {}", model.name());
-            println!("chain      {} ({} DOF)", chain.label(), chain.dof());
-            println!("samples    {} (seed {})", ws.points.len(), request.seed);
-            println!(
+            say!("robot      {}", model.name());
+            say!("chain      {} ({} DOF)", chain.label(), chain.dof());
+            say!("samples    {} (seed {})", ws.points.len(), request.seed);
+            say!(
                 "bounds     x [{}, {}]  y [{}, {}]  z [{}, {}] m",
                 args::text(ws.min.x),
                 args::text(ws.max.x),
@@ -112,18 +112,18 @@ pub fn run(request: &Args) -> Result<(), Failure> {
                 args::text(ws.min.z),
                 args::text(ws.max.z)
             );
-            println!(
+            say!(
                 "reach      {} m from the base origin",
                 args::text(ws.reach())
             );
-            println!(
+            say!(
                 "reachable  {} m² in the {} plane ({} m cells)",
                 args::text(grid.area()),
                 plane.as_str(),
                 args::text(grid.cell)
             );
             if let Some(d) = &dexterous {
-                println!(
+                say!(
                     "dexterous  {} m² ({} cell{} of {} m reach every orientation)",
                     args::text(d.area()),
                     d.count(),
@@ -132,7 +132,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
                 );
             }
             if let Some(path) = &request.svg {
-                println!("wrote      {}", path.display());
+                say!("wrote      {}", path.display());
             }
         }
     }

@@ -109,6 +109,12 @@ pub trait InverseKinematics<const N: usize>: Kinematics<N> {
 
     /// Every distinct solution for the tip pose `pose`, within the joint limits.
     fn ik_with(pose: &Isometry3<f64>, free: f64) -> Self::Solutions;
+
+    /// The closed form's raw candidates for a target matrix, before checks and limits (none
+    /// for numeric chains).
+    fn candidates(target: &[[f64; 4]; 4], free: f64, out: &mut dyn ik::Sink<N>) {
+        let _ = (target, free, out);
+    }
 }
 
 /// The isometry of a 4×4 row-major homogeneous matrix whose rotation part is orthonormal.

@@ -11,9 +11,15 @@ fn main() {
     let pose = Ur5e::fk(&q);
     let t = pose.translation.vector;
     println!("{} joints: {:?}", Ur5e::DOF, Ur5e::JOINT_NAMES);
-    println!("tool position at q = {q:?}: [{:.6}, {:.6}, {:.6}] m", t.x, t.y, t.z);
+    println!(
+        "tool position at q = {q:?}: [{:.6}, {:.6}, {:.6}] m",
+        t.x, t.y, t.z
+    );
     println!("det J = {:.6e}", Ur5e::jacobian(&q).determinant());
-    println!("within limits: {}", <Ur5e as Kinematics<6>>::within_limits(&q));
+    println!(
+        "within limits: {}",
+        <Ur5e as Kinematics<6>>::within_limits(&q)
+    );
 }
 
 #[cfg(test)]
@@ -25,6 +31,11 @@ mod tests {
         // UR DH at q = 0, in UR's base frame: x = a2 + a3 = -0.8172, y = -(d4 + d6) = -0.2329,
         // z = d1 - d5 = 0.0628. ROS `base_link` is that frame turned by pi about z.
         let p = Ur5e::fk(&[0.0; 6]).translation.vector;
-        assert!((p.x - 0.8172).abs() < 1e-12 && (p.y - 0.2329).abs() < 1e-12 && (p.z - 0.0628).abs() < 1e-12, "{p}");
+        assert!(
+            (p.x - 0.8172).abs() < 1e-12
+                && (p.y - 0.2329).abs() < 1e-12
+                && (p.z - 0.0628).abs() < 1e-12,
+            "{p}"
+        );
     }
 }

@@ -58,9 +58,9 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                 quote!(_free)
             };
             let candidates = quote! {
-                /// The closed-form candidates for `target` (ideal geometry; unchecked).
-                #[allow(clippy::too_many_lines)]
-                fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::ik::Solutions<#n, #raw>) {
+                /// The closed form's candidates for `target`, from the ideal geometry, before the
+                /// checks, refinement and limits that `ik` applies.
+                pub fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::ik::Solutions<#n, #raw>) {
                     #body
                 }
             };
@@ -180,6 +180,19 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
 
         #candidates
     };
+    let candidates_impl = if analysis.plan.is_some() {
+        quote! {
+            fn candidates(target: &[[f64; 4]; 4], free: f64, out: &mut dyn #rt::ik::Sink<#n>) {
+                let mut raw = #rt::ik::Solutions::<#n, #capacity>::new();
+                Self::ik_candidates(target, free, &mut raw);
+                for (q, singular) in raw.iter() {
+                    out.push(*q, singular);
+                }
+            }
+        }
+    } else {
+        TokenStream::new()
+    };
     let trait_impl = quote! {
         impl #rt::InverseKinematics<#n> for #name {
             const IK_CLASS: &'static str = Self::IK_CLASS;
@@ -189,6 +202,8 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
             fn ik_with(pose: &#rt::nalgebra::Isometry3<f64>, free: f64) -> Self::Solutions {
                 #trait_call
             }
+
+            #candidates_impl
         }
     };
     IkItems {

@@ -82,11 +82,13 @@ impl Analysis {
                 if let Some(analysis) = six(chain, &zero, None) {
                     return analysis;
                 }
-                Analysis::numeric(
+                let mut analysis = Analysis::numeric(
                     chain,
                     None,
                     "no three consecutive intersecting revolute axes at either end, and no three consecutive parallel axes next to two intersecting ones: kinc knows no closed form for this 6-DOF geometry".into(),
-                )
+                );
+                analysis.relations = pair_relations(chain, &zero);
+                analysis
             }
             7 => {
                 for free in [2, 6, 0, 4, 1, 3, 5] {
@@ -108,6 +110,15 @@ impl Analysis {
                 ),
             ),
         }
+    }
+
+    /// The analysis of a 7-DOF chain with chain variable `free` given by the caller, when that
+    /// leaves a closed form.
+    pub fn with_free(chain: &Chain, free: usize) -> Option<Analysis> {
+        let zero = ZeroPose::of(chain).ok()?;
+        (zero.len() == 7 && free < 7)
+            .then(|| six(chain, &zero, Some(free)))
+            .flatten()
     }
 
     fn numeric(chain: &Chain, free: Option<usize>, reason: String) -> Analysis {
@@ -196,6 +207,28 @@ fn labels(chain: &Chain, variables: &[usize]) -> String {
         .map(|&v| joint_label(chain, v))
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+/// The relations between consecutive axes, for explaining why a chain has no closed form.
+fn pair_relations(chain: &Chain, zero: &ZeroPose) -> Vec<String> {
+    let tolerance = DISTANCE_TOLERANCE * zero.reach();
+    let mut out = Vec::new();
+    for a in 0..zero.len() {
+        for b in a + 1..zero.len().min(a + 3) {
+            let pair = labels(chain, &[a, b]);
+            if zero.parallel(a, b) <= ANGLE_TOLERANCE {
+                out.push(format!("joints {pair} are parallel"));
+            } else if zero.lines[a].kind == MotionKind::Rotate
+                && zero.lines[b].kind == MotionKind::Rotate
+                && zero.gap(a, b) <= tolerance
+            {
+                out.push(format!("joints {pair} intersect"));
+            } else if b == a + 1 {
+                out.push(format!("joints {pair} are {:.4} m apart", zero.gap(a, b)));
+            }
+        }
+    }
+    out
 }
 
 /// Planar chains (1–3 joints) and SCARA arms.
@@ -525,6 +558,12 @@ fn six(chain: &Chain, zero: &ZeroPose, free: Option<usize>) -> Option<Analysis> 
                 ideal.make_intersect(&lines, point);
                 deviation = deviation.max(worst);
                 let vars: Vec<usize> = set.iter().map(|&j| variable_of(j)).collect();
+                // Report the point in the chain's base frame (a reversed chain's is the tip).
+                let point = if reversed {
+                    zero.tip.apply(&point)
+                } else {
+                    point
+                };
                 relations.push(format!(
                     "joints {} meet at [{:.4}, {:.4}, {:.4}], within {worst:.1e} m",
                     labels(chain, &vars),

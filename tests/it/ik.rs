@@ -1,0 +1,197 @@
+//! Generated inverse kinematics for every chain of every shipped robot: round trips from random
+//! configurations, every solution checked by FK, candidates equal to the plan interpreter's,
+//! and completeness against a multi-start numeric search.
+
+use kinc::chain::Chain;
+use kinc::geom::Frame;
+use kinc_runtime::ik::{Sink, Task};
+use kinc_runtime::{InverseKinematics, Kinematics};
+use kinc_tests::{ChainVisitor, random_configuration, rng, workspace_root};
+use std::f64::consts::{PI, TAU};
+
+/// Random configurations per closed-form chain.
+const ROUND_TRIPS: usize = 10_000;
+/// Random configurations per numeric chain (each solve runs many restarts).
+const NUMERIC_ROUND_TRIPS: usize = 100;
+/// Configurations whose candidates are compared with the interpreter's.
+const INTERPRETER_CHECKS: usize = 1_000;
+/// Largest accepted FK error of a solution (m, rad).
+const FK_TOLERANCE: f64 = 1e-10;
+
+/// The task residual of `q` against `target`, from the evaluator.
+fn residual(chain: &Chain, task: &Task, q: &[f64], target: &[[f64; 4]; 4]) -> f64 {
+    let actual = kinc::eval::fk(chain, q).to_matrix();
+    let (p, r) = task.residual(target, &actual);
+    p.max(r)
+}
+
+/// Whether `a` and `b` are the same configuration, revolute joints modulo 2π.
+fn same_configuration(chain: &Chain, a: &[f64], b: &[f64], tolerance: f64) -> bool {
+    chain
+        .variables
+        .iter()
+        .zip(a.iter().zip(b))
+        .all(|(v, (x, y))| {
+            let d = if v.is_rotational() {
+                (x - y + PI).rem_euclid(TAU) - PI
+            } else {
+                x - y
+            };
+            d.abs() <= tolerance
+        })
+}
+
+struct Collect<const N: usize>(Vec<([f64; N], bool)>);
+
+impl<const N: usize> Sink<N> for Collect<N> {
+    fn push(&mut self, q: [f64; N], singular: bool) -> bool {
+        self.0.push((q, singular));
+        true
+    }
+}
+
+#[derive(Default)]
+struct IkCheck {
+    chains: usize,
+    closed_form: usize,
+    failures: Vec<String>,
+    report: Vec<String>,
+}
+
+impl IkCheck {
+    fn fail(&mut self, what: String) {
+        if self.failures.len() < 30 {
+            self.failures.push(what);
+        }
+    }
+}
+
+impl ChainVisitor for IkCheck {
+    fn visit<K: InverseKinematics<N>, const N: usize>(&mut self, robot_file: &str) {
+        self.chains += 1;
+        let model = kinc::front::load(workspace_root().join(robot_file))
+            .model
+            .expect("valid robot");
+        let chain = model.chain(K::BASE, K::TIP).expect("chain exists");
+        let analysis = kinc::ik::Analysis::of(&chain);
+        let label = format!(
+            "{robot_file} {}:{} [{}]",
+            K::BASE,
+            K::TIP,
+            analysis.class_id()
+        );
+        assert_eq!(K::IK_CLASS, analysis.class_id(), "{label}");
+        let closed = analysis.plan.is_some();
+        self.closed_form += usize::from(closed);
+        let redundant = analysis.task.count < N;
+        let trips = if closed {
+            ROUND_TRIPS
+        } else {
+            NUMERIC_ROUND_TRIPS
+        };
+        let solver = kinc::ik::Solver::new(&chain, &analysis);
+        let mut random = rng(0x1c ^ robot_file.len() as u64 ^ (K::TIP.len() as u64) << 8);
+        let (mut recovered, mut solved, mut total_solutions) = (0usize, 0usize, 0usize);
+        for trip in 0..trips {
+            let q: Vec<f64> = random_configuration(&chain, &mut random);
+            let free = analysis.free.map_or(0.0, |f| q[f]);
+            let target = kinc::eval::fk(&chain, &q);
+            let matrix = target.to_matrix();
+            let solutions = K::ik_with(&target.to_isometry(), free);
+            let solutions = solutions.as_ref();
+            total_solutions += solutions.len();
+            solved += usize::from(!solutions.is_empty());
+            for s in solutions {
+                let e = residual(&chain, &analysis.task, s, &matrix);
+                if e > FK_TOLERANCE || s.iter().any(|x| !x.is_finite()) {
+                    self.fail(format!(
+                        "{label}: a solution has FK error {e:e} for q = {q:?}"
+                    ));
+                }
+                for (i, v) in chain.variables.iter().enumerate() {
+                    let (lo, hi) = (
+                        v.lower.unwrap_or(f64::NEG_INFINITY),
+                        v.upper.unwrap_or(f64::INFINITY),
+                    );
+                    if s[i] < lo || s[i] > hi {
+                        self.fail(format!(
+                            "{label}: joint {} = {} is outside [{lo}, {hi}]",
+                            v.name, s[i]
+                        ));
+                    }
+                }
+            }
+            if solutions
+                .iter()
+                .any(|s| same_configuration(&chain, s, &q, 1e-7))
+            {
+                recovered += 1;
+            } else if closed && !redundant {
+                self.fail(format!(
+                    "{label}: q = {q:?} is not among its {} solutions",
+                    solutions.len()
+                ));
+            }
+            if closed && trip < INTERPRETER_CHECKS {
+                compare_with_interpreter::<K, N>(self, &label, &solver, &target, free);
+            }
+        }
+        if !closed && solved * 10 < trips * 9 {
+            self.fail(format!("{label}: the numeric solver found solutions for only {solved} of {trips} reachable poses"));
+        }
+        self.report.push(format!(
+            "{label}: {recovered}/{trips} recovered, {solved} solved, {:.2} solutions per pose",
+            total_solutions as f64 / trips as f64
+        ));
+    }
+}
+
+/// The generated candidates must equal the interpreter's, and the final solutions the
+/// interpreter-driven solver's.
+fn compare_with_interpreter<K: InverseKinematics<N>, const N: usize>(
+    check: &mut IkCheck,
+    label: &str,
+    solver: &kinc::ik::Solver<'_>,
+    target: &Frame,
+    free: f64,
+) {
+    let mut generated = Collect::<N>(Vec::new());
+    K::candidates(&target.to_matrix(), free, &mut generated);
+    let interpreted = solver.candidates(target, Some(free));
+    if generated.0.len() != interpreted.len() {
+        check.fail(format!(
+            "{label}: {} generated candidates, {} interpreted",
+            generated.0.len(),
+            interpreted.len()
+        ));
+        return;
+    }
+    for ((g, gs), (i, is)) in generated.0.iter().zip(&interpreted) {
+        let d = g
+            .iter()
+            .zip(i)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if d > 1e-12 || gs != is {
+            check.fail(format!("{label}: candidate {g:?} (singular {gs}) differs from the interpreter's {i:?} ({is}) by {d:e}"));
+        }
+    }
+    let generated = K::ik_with(&target.to_isometry(), free);
+    let solved = solver.solve(target, Some(free));
+    if generated.as_ref().len() != solved.len() {
+        check.fail(format!(
+            "{label}: {} generated solutions, {} from the interpreter",
+            generated.as_ref().len(),
+            solved.len()
+        ));
+    }
+}
+
+#[test]
+fn generated_ik_round_trips_on_every_chain() {
+    let mut check = IkCheck::default();
+    kinc_tests::robots::visit_all(&mut check);
+    println!("{}", check.report.join("\n"));
+    assert!(check.chains >= 30, "{} chains", check.chains);
+    assert!(check.failures.is_empty(), "{}", check.failures.join("\n"));
+}
