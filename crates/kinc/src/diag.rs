@@ -204,9 +204,14 @@ impl SourceFile {
     /// The span of bytes `start..end`, with line and column computed from the text.
     ///
     /// Offsets past the end are clamped, and offsets inside a UTF-8 sequence are moved back to
-    /// its first byte, so any pair of offsets gives a valid span.
+    /// its first byte, so any pair of offsets gives a valid span. A span starting at the end
+    /// of a non-empty file starts at its last character instead: that is where a renderer
+    /// shows it, so the line and column given agree with the `-->` line of [`render`].
     pub fn span(&self, start: usize, end: usize) -> Span {
-        let start = self.floor_char_boundary(start.min(self.text.len()));
+        let mut start = self.floor_char_boundary(start.min(self.text.len()));
+        if start == self.text.len() && start > 0 {
+            start = self.floor_char_boundary(start - 1);
+        }
         let end = self.floor_char_boundary(end.clamp(start, self.text.len()));
         let line_index = match self.line_starts.binary_search(&start) {
             Ok(i) => i,
@@ -403,8 +408,10 @@ mod tests {
         assert_eq!(f.span_at(2, 3, 1), s);
         // An offset inside a multi-byte character snaps back to its start.
         assert_eq!(f.span(4, 5).column, 1);
-        // Offsets past the end are clamped.
-        assert_eq!(f.span(100, 200).start, f.text.len());
+        // Offsets past the end are clamped, to the last character.
+        let end = f.span(100, 200);
+        assert_eq!((end.range(), end.line, end.column), (8..9, 2, 5));
+        assert_eq!(SourceFile::new("e", "").span(3, 4).range(), 0..0);
     }
 
     #[test]

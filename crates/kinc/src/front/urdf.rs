@@ -396,11 +396,10 @@ fn xml_error(source: &SourceFile, error: &roxmltree::Error) -> Diagnostic {
         E::InvalidComment(_) => Some("a comment cannot contain `--`".to_string()),
         _ => None,
     };
-    let d = Diagnostic::error(Code::Syntax, format!("malformed XML: {text}"), span);
-    match hint {
-        Some(h) => d.with_hint(h),
-        None => d,
-    }
+    let hint = hint.unwrap_or_else(|| {
+        "check the XML here: every element closed, every attribute value quoted, and every `<?...?>` and `<!--...-->` ended".to_string()
+    });
+    Diagnostic::error(Code::Syntax, format!("malformed XML: {text}"), span).with_hint(hint)
 }
 
 // ---------------------------------------------------------------------------------------------
