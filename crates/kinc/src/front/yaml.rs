@@ -951,8 +951,10 @@ fn key_of(text: &str, offset: usize) -> Option<(&str, bool)> {
         }
     };
     let start = head
-        .rfind(|c: char| !(c.is_alphanumeric() || c == '_'))
-        .map_or(0, |i| i + 1);
+        .char_indices()
+        .rev()
+        .find(|&(_, c)| !(c.is_alphanumeric() || c == '_'))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     let key = &head[start..];
     (!key.is_empty()).then_some((key, in_list))
 }
@@ -1146,6 +1148,8 @@ mod tests {
         assert_eq!((d.span.line, d.span.column), (4, 67), "{d}");
         assert_eq!(key_of("a: [1, [2", 9), None);
         assert_eq!(key_of("  d: x", 5), Some(("d", false)));
+        assert_eq!(key_of("→d: x", 6), Some(("d", false)));
+        assert_eq!(key_of("d→: x", 6), None);
     }
 
     #[test]
