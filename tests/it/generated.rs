@@ -2,7 +2,7 @@
 //! every shipped robot.
 
 use kinc::geom::Frame;
-use kinc_runtime::{InverseKinematics, Kinematics};
+use kinc_runtime::InverseKinematics;
 use kinc_tests::{ChainVisitor, random_configuration, rng, workspace_root};
 
 /// Random configurations per chain.

@@ -4,8 +4,8 @@
 
 use kinc::chain::Chain;
 use kinc::geom::Frame;
+use kinc_runtime::InverseKinematics;
 use kinc_runtime::ik::{Sink, Task};
-use kinc_runtime::{InverseKinematics, Kinematics};
 use kinc_tests::{ChainVisitor, random_configuration, rng, workspace_root};
 use std::f64::consts::{PI, TAU};
 

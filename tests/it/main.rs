@@ -2,6 +2,7 @@
 mod corpus;
 mod generated;
 mod ik;
+mod ik_cases;
 mod robots;
 mod seed;
 mod snapshots;

@@ -30,6 +30,8 @@ use nalgebra::{SMatrix, SVector};
 pub const ACCEPT: f64 = 1e-10;
 /// Refinement stops when the task error is at most this.
 pub const CONVERGED: f64 = 1e-14;
+/// The most Gauss–Newton steps spent refining one candidate.
+pub const REFINE_ITERATIONS: usize = 20;
 /// Two solutions closer than this (in every joint) are the same.
 pub const DUPLICATE: f64 = 1e-8;
 /// How far beyond a limit a solution may be and still be clamped onto it.
@@ -193,6 +195,9 @@ impl Task {
         let mut rotation: f64 = 0.0;
         for row in &self.rows[..self.count] {
             let value: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
+            if value.is_nan() {
+                return (f64::NAN, f64::NAN);
+            }
             if row[..3].iter().any(|x| *x != 0.0) {
                 position = position.max(value.abs());
             } else {
@@ -228,55 +233,70 @@ pub fn pose_error(target: &[[f64; 4]; 4], actual: &[[f64; 4]; 4]) -> [f64; 6] {
     ]
 }
 
-/// Gauss–Newton on the exact model: moves `q` until the task residual is at most
-/// [`CONVERGED`] or `iterations` steps were taken. Returns the final residual (position,
-/// rotation).
-pub fn refine<const N: usize>(
-    q: &mut [f64; N],
+/// The normal equations `(JᵀJ, Jᵀe)` of the task at `q`, with the column of the held joint
+/// (if any) zeroed so that steps never move it.
+fn normal_equations<const N: usize, F, J>(
+    q: &[f64; N],
     target: &[[f64; 4]; 4],
-    task: &Task,
-    fk: impl Fn(&[f64; N]) -> [[f64; 4]; 4],
-    jacobian: impl Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
-    iterations: usize,
-) -> (f64, f64) {
-    let mut residual = task.residual(target, &fk(q));
-    for _ in 0..iterations {
-        if residual.0.max(residual.1) <= CONVERGED {
-            break;
-        }
-        let e = pose_error(target, &fk(q));
-        let j = jacobian(q);
-        let mut jtj = SMatrix::<f64, N, N>::zeros();
-        let mut jte = SVector::<f64, N>::zeros();
-        for row in &task.rows[..task.count] {
-            let mut jr = SVector::<f64, N>::zeros();
-            for c in 0..N {
+    model: &Model<'_, N, F, J>,
+) -> (SMatrix<f64, N, N>, SVector<f64, N>)
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
+    let e = pose_error(target, &(model.fk)(q));
+    let j = (model.jacobian)(q);
+    let mut jtj = SMatrix::<f64, N, N>::zeros();
+    let mut jte = SVector::<f64, N>::zeros();
+    for row in &model.task.rows[..model.task.count] {
+        let mut jr = SVector::<f64, N>::zeros();
+        for c in 0..N {
+            if model.hold != Some(c) {
                 jr[c] = (0..6).map(|k| row[k] * j[(k, c)]).sum();
             }
-            let er: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
-            jtj += jr * jr.transpose();
-            jte += jr * er;
         }
-        // A tiny damping keeps the step finite at singular configurations.
-        let damping = 1e-12 * (1.0 + jtj.trace());
-        for i in 0..N {
-            jtj[(i, i)] += damping;
-        }
-        let Some(step) = jtj.cholesky().map(|c| c.solve(&jte)) else {
-            break;
-        };
-        let mut next = *q;
-        for i in 0..N {
-            next[i] += step[i];
-        }
-        let next_residual = task.residual(target, &fk(&next));
-        if next_residual.0.max(next_residual.1) >= residual.0.max(residual.1) {
-            break;
-        }
-        *q = next;
-        residual = next_residual;
+        let er: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
+        jtj += jr * jr.transpose();
+        jte += jr * er;
     }
-    residual
+    (jtj, jte)
+}
+
+/// The larger of the position and rotation residuals of `q`.
+fn cost<const N: usize, F, J>(
+    q: &[f64; N],
+    target: &[[f64; 4]; 4],
+    model: &Model<'_, N, F, J>,
+) -> f64
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
+    let (p, r) = model.task.residual(target, &(model.fk)(q));
+    if p.is_nan() || r.is_nan() {
+        f64::NAN
+    } else {
+        p.max(r)
+    }
+}
+
+/// Refinement on the exact model: Levenberg–Marquardt steps that start as plain Gauss–Newton
+/// (negligible damping, so a good candidate converges quadratically) and damp only when a step
+/// fails, so near-singular configurations still converge. Moves `q` (never the held joint)
+/// until the task residual is at most [`CONVERGED`] or `iterations` steps were taken. Returns
+/// the final residual, the larger of position (m) and rotation (rad); NaN for a non-finite
+/// target.
+pub fn refine<const N: usize, F, J>(
+    q: &mut [f64; N],
+    target: &[[f64; 4]; 4],
+    model: &Model<'_, N, F, J>,
+    iterations: usize,
+) -> f64
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
+    damped_least_squares(q, target, model, iterations, 1e-12, false)
 }
 
 /// The exact model and limits of a chain, as generated code passes them to [`finish`] and
@@ -298,6 +318,8 @@ where
     pub upper: &'a [f64; N],
     /// Which joints are angles (wrapped, with ±2π variants).
     pub revolute: &'a [bool; N],
+    /// A joint that refinement must not move (the caller-given joint of a 7-DOF arm).
+    pub hold: Option<usize>,
 }
 
 /// Where solutions go: a [`Solutions`] container, or anything else that takes them.
@@ -323,16 +345,24 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
+    if target.iter().flatten().any(|x| !x.is_finite()) {
+        return;
+    }
     let mut accepted = Solutions::<N, RAW>::new();
     for (q, singular) in raw.iter() {
         let mut q = *q;
-        let residual = refine(&mut q, target, model.task, &model.fk, &model.jacobian, 12);
-        if residual.0.max(residual.1) > ACCEPT || q.iter().any(|x| !x.is_finite()) {
+        let residual = refine(&mut q, target, model, REFINE_ITERATIONS);
+        // Written so that a NaN residual (from a non-finite target) is rejected too.
+        if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {
             continue;
         }
         if !within_limits(&mut q, model) {
             continue;
         }
+        // A candidate flagged by its subproblems (a degenerate case, a double root, or a
+        // least-squares answer that refinement turned into a solution) is singular only if the
+        // task Jacobian at the solution has lost rank.
+        let singular = singular && !well_conditioned(&q, model);
         if let Some(i) = accepted
             .as_slice()
             .iter()
@@ -348,6 +378,32 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
             return;
         }
     }
+}
+
+/// Whether the task Jacobian at `q` has full rank with room to spare (smallest singular value
+/// above 1e-6 of the largest).
+fn well_conditioned<const N: usize, F, J>(q: &[f64; N], model: &Model<'_, N, F, J>) -> bool
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
+    let j = (model.jacobian)(q);
+    let count = model.task.count;
+    let mut rows = SMatrix::<f64, 6, N>::zeros();
+    for (r, row) in model.task.rows[..count].iter().enumerate() {
+        for c in 0..N {
+            if model.hold != Some(c) {
+                rows[(r, c)] = (0..6).map(|k| row[k] * j[(k, c)]).sum();
+            }
+        }
+    }
+    let free = N - usize::from(model.hold.is_some());
+    let rank_needed = count.min(free);
+    // The eigenvalues of J·Jᵀ (6×6 whatever N) are the squared singular values of J.
+    let jjt: nalgebra::Matrix6<f64> = rows * rows.transpose();
+    let mut sorted: [f64; 6] = jjt.symmetric_eigenvalues().into();
+    sorted.sort_unstable_by(|a: &f64, b: &f64| b.total_cmp(a));
+    rank_needed > 0 && sorted[rank_needed - 1] > 1e-12 * sorted[0].max(f64::MIN_POSITIVE)
 }
 
 fn same<const N: usize>(a: &[f64; N], b: &[f64; N], revolute: &[bool; N]) -> bool {
@@ -513,7 +569,7 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
     let mut raw = Solutions::<N, RAW>::new();
     for seed in seeds {
         let mut q = *seed;
-        let residual = levenberg_marquardt(&mut q, target, model, 100);
+        let residual = damped_least_squares(&mut q, target, model, 100, 1e-3, true);
         if residual <= ACCEPT && q.iter().all(|x| x.is_finite()) {
             raw.push(q, false);
         }
@@ -521,43 +577,29 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
     finish(&raw, target, model, out);
 }
 
-/// Damped least squares with an adaptive damping factor; returns the final task residual.
-fn levenberg_marquardt<const N: usize, F, J>(
+/// Damped least squares with an adaptive damping factor starting at `lambda`, optionally
+/// keeping every joint within its limits; returns the final task residual.
+fn damped_least_squares<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],
     model: &Model<'_, N, F, J>,
     iterations: usize,
+    mut lambda: f64,
+    clamp: bool,
 ) -> f64
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let task = model.task;
-    let cost = |q: &[f64; N]| {
-        let (p, r) = task.residual(target, &(model.fk)(q));
-        p.max(r)
-    };
-    let mut current = cost(q);
-    let mut lambda = 1e-3;
+    let mut current = cost(q, target, model);
+    let floor = lambda;
     for _ in 0..iterations {
-        if current <= CONVERGED {
+        if current.is_nan() || current <= CONVERGED {
             break;
         }
-        let e = pose_error(target, &(model.fk)(q));
-        let j = (model.jacobian)(q);
-        let mut jtj = SMatrix::<f64, N, N>::zeros();
-        let mut jte = SVector::<f64, N>::zeros();
-        for row in &task.rows[..task.count] {
-            let mut jr = SVector::<f64, N>::zeros();
-            for c in 0..N {
-                jr[c] = (0..6).map(|k| row[k] * j[(k, c)]).sum();
-            }
-            let er: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
-            jtj += jr * jr.transpose();
-            jte += jr * er;
-        }
+        let (jtj, jte) = normal_equations(q, target, model);
         let mut improved = false;
-        for _ in 0..8 {
+        for _ in 0..12 {
             let mut damped = jtj;
             for i in 0..N {
                 damped[(i, i)] += lambda * (1.0 + jtj[(i, i)]);
@@ -569,14 +611,15 @@ where
             let mut next = *q;
             for i in 0..N {
                 next[i] += step[i];
-                // Stay inside the limits.
-                next[i] = next[i].clamp(model.lower[i], model.upper[i]);
+                if clamp {
+                    next[i] = next[i].clamp(model.lower[i], model.upper[i]);
+                }
             }
-            let next_cost = cost(&next);
+            let next_cost = cost(&next, target, model);
             if next_cost < current {
                 *q = next;
                 current = next_cost;
-                lambda = (lambda * 0.3).max(1e-12);
+                lambda = (lambda * 0.1).max(floor);
                 improved = true;
                 break;
             }
@@ -699,6 +742,7 @@ mod tests {
             lower: &[-TAU, -1.0],
             upper: &[TAU, 2.0],
             revolute: &[true, true],
+            hold: None,
         };
         let mut raw = Solutions::<2, 4>::new();
         raw.push([0.4 + 1e-4, 1.1 - 2e-4], false); // nearly right: refined
@@ -727,6 +771,7 @@ mod tests {
             lower: &[-3.2, -3.2],
             upper: &[3.2, 3.2],
             revolute: &[true, true],
+            hold: None,
         };
         let seeds: [[f64; 2]; 12] = seeds(model.lower, model.upper, model.revolute);
         let mut out = Solutions::<2, 16>::new();

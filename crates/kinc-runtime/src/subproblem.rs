@@ -20,9 +20,15 @@
 
 use nalgebra::Vector3;
 
-/// Relative tolerance below which a quantity counts as zero, and within which an almost-valid
-/// cosine is clamped to ±1.
+/// Relative tolerance below which a quantity counts as zero.
 pub const TOLERANCE: f64 = 1e-9;
+
+/// How far (relatively) an equation may be from solvable for its least-squares solution to be
+/// returned, flagged singular, instead of none. Plans solve an idealized geometry; for a robot
+/// whose axes are slightly off, a pose near a workspace boundary can be just out of the ideal
+/// model's reach but within the real robot's, and the least-squares candidate lets refinement
+/// on the exact model find it. Candidates that are not solutions are rejected by the FK check.
+pub const SLACK: f64 = 1e-3;
 
 /// One solution of a subproblem: an angle with its sine and cosine (so callers need no more
 /// trigonometry), or a length (with `sin = 0`, `cos = 1`).
@@ -196,8 +202,8 @@ pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
     Roots::one(Root::from_cos_sin(a.dot(&b), k.dot(&a.cross(&b))), false)
 }
 
-/// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: zero, one (tangent, flagged singular) or two
-/// solutions. A constant left side that equals `d` (every angle works) gives `0`, flagged.
+/// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: two solutions, one (tangent, or the
+/// least-squares angle when `d` is just out of range: flagged singular) or none. A constant left side that equals `d` (every angle works) gives `0`, flagged.
 #[inline]
 pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Roots {
     // hᵀR(k,θ)p = A cos θ + B sin θ + C
@@ -218,12 +224,32 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
     // A cos θ + B sin θ = r cos(θ − φ) with cos φ = A/r, sin φ = B/r.
     let (cos_phi, sin_phi) = (a / r, b / r);
     let cosine = rhs / r;
-    if cosine.abs() > 1.0 + TOLERANCE {
+    if cosine.abs() > 1.0 + SLACK {
         return Roots::NONE;
     }
     if cosine.abs() >= 1.0 {
         let sign = cosine.signum();
-        return Roots::one(Root::from_cos_sin(sign * cos_phi, sign * sin_phi), true);
+        let excess = cosine.abs() - 1.0;
+        if excess <= TOLERANCE * TOLERANCE {
+            return Roots::one(Root::from_cos_sin(sign * cos_phi, sign * sin_phi), true);
+        }
+        // Just out of the ideal model's range: the two mirror images of the missing roots
+        // (cos δ = 1 − excess) bracket the real robot's, for refinement to find.
+        let (cos_delta, sin_delta) = (1.0 - excess, (excess * (2.0 - excess)).sqrt());
+        let (c0, s0) = (sign * cos_phi, sign * sin_phi);
+        let plus = Root::from_cos_sin(
+            c0 * cos_delta - s0 * sin_delta,
+            s0 * cos_delta + c0 * sin_delta,
+        );
+        let minus = Root::from_cos_sin(
+            c0 * cos_delta + s0 * sin_delta,
+            s0 * cos_delta - c0 * sin_delta,
+        );
+        return Roots {
+            values: [plus, minus],
+            len: 2,
+            singular: true,
+        };
     }
     let sine = (1.0 - cosine * cosine).sqrt();
     // θ = φ ± δ with cos δ = cosine, sin δ = sine.
@@ -298,7 +324,7 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
     let radius_sq = 0.5 * (p1.norm_squared() + p2.norm_squared());
     let gamma_sq = (radius_sq - in_plane.norm_squared()) / sin2;
     let tolerance = TOLERANCE * scale * scale / sin2;
-    if gamma_sq < -tolerance {
+    if gamma_sq < -SLACK * scale * scale / sin2 {
         return Pairs::NONE;
     }
     // The rotations taking p1 and p2 to the common image x.
@@ -307,11 +333,22 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
         let t2 = sp1(p2, x, k2);
         ([t1.values[0], t2.values[0]], t1.singular || t2.singular)
     };
-    if gamma_sq <= tolerance {
+    if gamma_sq.abs() <= tolerance {
         let (angles, _) = pair(&in_plane);
         return Pairs {
             values: [angles, [Root::ZERO; 2]],
             len: 1,
+            singular: true,
+        };
+    }
+    if gamma_sq < 0.0 {
+        // Just out of the ideal model's range: mirror the missing pair (see `sp4`).
+        let gamma = (-gamma_sq).sqrt();
+        let (first, _) = pair(&(in_plane + cross * gamma));
+        let (second, _) = pair(&(in_plane - cross * gamma));
+        return Pairs {
+            values: [first, second],
+            len: 2,
             singular: true,
         };
     }
@@ -331,11 +368,20 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
     let b = a.dot(h);
     let disc = b * b - a.norm_squared() + d * d;
     let scale = a.norm_squared() + d * d;
-    if disc < -TOLERANCE * scale {
+    if disc < -SLACK * scale {
         return Roots::NONE;
     }
-    if disc <= TOLERANCE * scale {
+    if disc.abs() <= TOLERANCE * scale {
         return Roots::one(Root::length(-b), true);
+    }
+    if disc < 0.0 {
+        // Just out of the ideal model's range: mirror the missing roots (see `sp4`).
+        let root = (-disc).sqrt();
+        return Roots {
+            values: [Root::length(-b + root), Root::length(-b - root)],
+            len: 2,
+            singular: true,
+        };
     }
     let root = disc.sqrt();
     Roots::two(Root::length(-b + root), Root::length(-b - root))

@@ -158,6 +158,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                 lower: &Self::LOWER,
                 upper: &Self::UPPER,
                 revolute: &Self::REVOLUTE,
+                hold: Self::FREE_JOINT,
             };
             #solve
         }

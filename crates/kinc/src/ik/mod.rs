@@ -723,6 +723,7 @@ impl<'a> Solver<'a> {
             lower: &lower,
             upper: &upper,
             revolute: &revolute,
+            hold: self.analysis.free,
         };
         let target_matrix = target.to_matrix();
         let mut out = Collect::<N>(Vec::new());

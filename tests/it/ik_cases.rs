@@ -1,0 +1,362 @@
+//! IK at the edges: singular and unreachable poses, non-finite input, calibrated (nearly
+//! ideal) robots, completeness against a multi-start numeric search, and `ik_nearest`.
+
+use kinc::chain::Chain;
+use kinc::geom::Frame;
+use kinc::ik::{Analysis, Solver};
+use kinc_runtime::ik::{Model, Sink, Solutions};
+use kinc_tests::robots::{
+    irb2400::Irb2400, panda::Panda, planar_2r::Planar2r, puma560::Puma560, ur5e::Ur5e,
+};
+use kinc_tests::{random_configuration, rng, workspace_root};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+fn chain_of(file: &str) -> Chain {
+    let model = kinc::front::load(workspace_root().join(file))
+        .model
+        .expect("valid robot");
+    model.main_chain().expect("main chain")
+}
+
+fn same(chain: &Chain, a: &[f64], b: &[f64], tolerance: f64) -> bool {
+    chain
+        .variables
+        .iter()
+        .zip(a.iter().zip(b))
+        .all(|(v, (x, y))| {
+            let d = if v.is_rotational() {
+                (x - y + PI).rem_euclid(TAU) - PI
+            } else {
+                x - y
+            };
+            d.abs() <= tolerance
+        })
+}
+
+fn fk_error(chain: &Chain, q: &[f64], target: &Frame) -> f64 {
+    kinc::eval::fk(chain, q).max_difference(target)
+}
+
+#[test]
+fn wrist_singularity_gives_flagged_representatives() {
+    // θ5 = 0 aligns joints 4 and 6 of a spherical wrist (and of the UR wrist).
+    for (file, q) in [
+        ("robots/irb2400.yaml", [0.3, 0.2, -0.4, 0.7, 0.0, -0.5]),
+        ("robots/puma560.yaml", [0.3, 0.2, -0.4, 0.7, 0.0, -0.5]),
+        ("robots/ur5e.yaml", [0.3, -1.2, 1.4, 0.7, 0.0, -0.5]),
+    ] {
+        let chain = chain_of(file);
+        let target = kinc::eval::fk(&chain, &q);
+        let iso = target.to_isometry();
+        let solutions: Vec<([f64; 6], bool)> = match file {
+            "robots/irb2400.yaml" => Irb2400::ik(&iso).iter().map(|(q, s)| (*q, s)).collect(),
+            "robots/puma560.yaml" => Puma560::ik(&iso).iter().map(|(q, s)| (*q, s)).collect(),
+            _ => Ur5e::ik(&iso).iter().map(|(q, s)| (*q, s)).collect(),
+        };
+        assert!(!solutions.is_empty(), "{file}");
+        assert!(
+            solutions.iter().any(|(_, singular)| *singular),
+            "{file}: no solution flagged singular"
+        );
+        for (s, _) in &solutions {
+            assert!(s.iter().all(|x| x.is_finite()), "{file}: {s:?}");
+            assert!(fk_error(&chain, s, &target) < 1e-10, "{file}: {s:?}");
+        }
+    }
+}
+
+/// A 6R elbow arm without shoulder offset: its wrist centre can sit on the first axis.
+const ELBOW_ARM: &str = r#"
+name: elbow_arm
+dh:
+  convention: standard
+  rows:
+    - {d: 0.4, alpha: pi/2, limits: {lower: -pi, upper: pi}}
+    - {a: 0.5, limits: {lower: -pi, upper: pi}}
+    - {alpha: pi/2, limits: {lower: -pi, upper: pi}}
+    - {d: 0.5, alpha: -pi/2, limits: {lower: -pi, upper: pi}}
+    - {alpha: pi/2, limits: {lower: -pi, upper: pi}}
+    - {d: 0.1, limits: {lower: -pi, upper: pi}}
+chain: {base: base_link, tip: flange}
+"#;
+
+#[test]
+fn wrist_centre_on_the_first_axis_and_full_extension() {
+    let model = kinc::front::load_str("elbow_arm.yaml", ELBOW_ARM)
+        .model
+        .expect("valid");
+    let chain = model.main_chain().expect("chain");
+    let analysis = Analysis::of(&chain);
+    assert_eq!(analysis.class_id(), "spherical-wrist/parallel-elbow");
+    let solver = Solver::new(&chain, &analysis);
+    // Wrist centre at (0, 0, 0.7), on axis 1: θ1 is free, a representative is flagged.
+    let on_axis = Frame::translation(nalgebra::Vector3::new(0.0, 0.0, 0.8));
+    let solutions = solver.solve(&on_axis, None);
+    assert!(!solutions.is_empty());
+    assert!(
+        solutions
+            .iter()
+            .all(|s| s.singular && fk_error(&chain, &s.q, &on_axis) < 1e-10)
+    );
+    // Fully stretched up: the elbow's distance equation has a double root.
+    let stretched = kinc::eval::fk(&chain, &[0.4, FRAC_PI_2, FRAC_PI_2, 0.3, 0.5, 0.2]);
+    let solutions = solver.solve(&stretched, None);
+    assert!(!solutions.is_empty() && solutions.iter().all(|s| s.singular));
+    assert!(
+        solutions
+            .iter()
+            .all(|s| fk_error(&chain, &s.q, &stretched) < 1e-10)
+    );
+}
+
+#[test]
+fn unreachable_and_non_finite_poses_give_no_solutions() {
+    let far = Frame::translation(nalgebra::Vector3::new(5.0, 1.0, 2.0)).to_isometry();
+    assert!(Ur5e::ik(&far).is_empty());
+    assert!(Irb2400::ik(&far).is_empty());
+    assert!(Panda::ik(&far, 0.3).is_empty());
+    assert!(Planar2r::ik(&far).is_empty());
+    // Outside the limits of the free joint: nothing either.
+    let reachable = Panda::fk(&[0.1, 0.2, 0.3, -1.5, 0.5, 1.5, 0.7]);
+    assert!(!Panda::ik(&reachable, 0.7).is_empty());
+    assert!(Panda::ik(&reachable, 5.0).is_empty());
+    let mut nan = [[0.0; 4]; 4];
+    nan[0][3] = f64::NAN;
+    assert!(Ur5e::ik_matrix(&nan).is_empty());
+    assert!(Puma560::ik_matrix(&nan).is_empty());
+}
+
+#[test]
+fn ik_nearest_orders_by_distance_and_picks_the_nearest_2pi_variant() {
+    let q = [0.3, -1.2, 1.4, -0.3, 1.2, 0.2];
+    let pose = Ur5e::fk(&q);
+    let seed = [0.3, -1.2, 1.4, -0.3, 1.2, 0.2 - TAU];
+    let nearest = Ur5e::ik_nearest(&pose, &seed);
+    let first = nearest.get(0).expect("a solution");
+    // The wrist-3 joint (±2π) comes back as the variant next to the seed.
+    assert!(
+        first.iter().zip(&seed).all(|(a, b)| (a - b).abs() < 1e-9),
+        "{first:?}"
+    );
+    let distances: Vec<f64> = nearest
+        .as_slice()
+        .iter()
+        .map(|s| s.iter().zip(&seed).map(|(a, b)| (a - b).powi(2)).sum())
+        .collect();
+    assert!(distances.windows(2).all(|w| w[0] <= w[1]));
+    // Every variant of a solution is a solution.
+    let variants: Vec<[f64; 6]> = Ur5e::variants(first).collect();
+    assert_eq!(variants.len(), 64, "each UR joint fits twice within ±2π");
+    for v in variants {
+        let p = Ur5e::fk_matrix(&v);
+        let t = Ur5e::fk_matrix(first);
+        assert!(
+            p.iter()
+                .flatten()
+                .zip(t.iter().flatten())
+                .all(|(a, b)| (a - b).abs() < 1e-12)
+        );
+    }
+}
+
+/// Perturbs every joint origin of a robot by rotations and offsets of `size` (rad, m), as a
+/// calibration would.
+fn perturbed(file: &str, size: f64, seed: u64) -> kinc::model::Model {
+    let text = std::fs::read_to_string(workspace_root().join(file)).expect("read");
+    let source = kinc::diag::SourceFile::new(file, text);
+    let (mut robot, _) = kinc::front::parse(&source).expect("parses");
+    let mut random = rng(seed);
+    for joint in &mut robot.joints {
+        let q = random_configuration_of_size(&mut random, size);
+        let tweak = kinc::geom::Frame::xyz_rpy([q[0], q[1], q[2]], [q[3], q[4], q[5]]);
+        joint.origin = joint.origin.then(&tweak);
+    }
+    kinc::valid::validate(robot).model.expect("still valid")
+}
+
+fn random_configuration_of_size(random: &mut rand::rngs::StdRng, size: f64) -> [f64; 6] {
+    use rand::RngExt;
+    std::array::from_fn(|_| random.random_range(-size..size))
+}
+
+/// The ratio of the smallest to the largest singular value of the Jacobian at `q` (0 at a
+/// singularity).
+fn conditioning(chain: &Chain, q: &[f64], free: Option<usize>) -> f64 {
+    let mut j = kinc::eval::jacobian(chain, q);
+    if let Some(f) = free {
+        j = j.remove_column(f);
+    }
+    let s = j.singular_values();
+    s.min() / s.max()
+}
+
+#[test]
+fn calibrated_robots_keep_their_class_and_exact_solutions() {
+    for file in [
+        "robots/ur5e.yaml",
+        "robots/kr16.yaml",
+        "robots/puma560.yaml",
+        "robots/iiwa14.yaml",
+    ] {
+        let model = perturbed(file, 1e-4, 7);
+        let chain = model.main_chain().expect("chain");
+        let ideal = Analysis::of(&chain_of(file));
+        let analysis = Analysis::of(&chain);
+        assert_eq!(analysis.class_id(), ideal.class_id(), "{file}");
+        assert!(
+            analysis.deviation > 1e-6 && analysis.deviation < 1e-2,
+            "{file}: deviation {}",
+            analysis.deviation
+        );
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(11);
+        let (trials, mut missed, mut missed_near_singular) = (2000, 0, 0);
+        for _ in 0..trials {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let free = analysis.free.map(|f| q[f]);
+            let solutions = solver.solve(&target, free);
+            for s in &solutions {
+                assert!(fk_error(&chain, &s.q, &target) < 1e-11, "{file}");
+            }
+            if !solutions.iter().any(|s| same(&chain, &s.q, &q, 1e-7)) {
+                // Within ~1e-3 of a singularity the ideal model's candidate splits the
+                // ill-conditioned joints arbitrarily and refinement may reach only a neighbour.
+                if conditioning(&chain, &q, analysis.free) < 1e-2 {
+                    missed_near_singular += 1;
+                } else {
+                    missed += 1;
+                }
+            }
+        }
+        assert_eq!(
+            missed, 0,
+            "{file}: {missed} configurations away from singularities were not recovered"
+        );
+        assert!(
+            missed_near_singular * 200 <= trials,
+            "{file}: {missed_near_singular} near-singular misses"
+        );
+    }
+}
+
+#[test]
+fn real_urdfs_with_rounded_angles_solve_exactly() {
+    let Some(reference) = kinc_tests::reference_dir() else {
+        return;
+    };
+    for (file, base, tip) in [
+        (
+            "kinova_gen3_7dof_novision.urdf",
+            "base_link",
+            "end_effector_link",
+        ),
+        ("abb_irb2400.urdf", "base_link", "tool0"),
+        ("kuka_kr16_2.urdf", "base_link", "tool0"),
+        ("erd_panda.urdf", "panda_link0", "panda_link8"),
+    ] {
+        let model = kinc::front::load(reference.join("urdf").join(file))
+            .model
+            .expect("loads");
+        let chain = model.chain(base, tip).expect("chain");
+        let analysis = Analysis::of(&chain);
+        assert!(analysis.plan.is_some(), "{file}: {:?}", analysis.reason);
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(3);
+        for _ in 0..200 {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let solutions = solver.solve(&target, analysis.free.map(|f| q[f]));
+            assert!(
+                solutions.iter().any(|s| same(&chain, &s.q, &q, 1e-7)),
+                "{file}: {q:?}"
+            );
+            assert!(
+                solutions
+                    .iter()
+                    .all(|s| fk_error(&chain, &s.q, &target) < 1e-11),
+                "{file}"
+            );
+        }
+    }
+}
+
+struct Collect<const N: usize>(Vec<[f64; N]>);
+
+impl<const N: usize> Sink<N> for Collect<N> {
+    fn push(&mut self, q: [f64; N], _singular: bool) -> bool {
+        self.0.push(q);
+        true
+    }
+}
+
+/// Every solution a 96-start numeric search finds for `target`.
+fn numeric_search(chain: &Chain, target: &Frame) -> Vec<[f64; 6]> {
+    let fk = |q: &[f64; 6]| kinc::eval::fk(chain, q).to_matrix();
+    let jacobian = |q: &[f64; 6]| {
+        let j = kinc::eval::jacobian(chain, q);
+        nalgebra::SMatrix::<f64, 6, 6>::from_fn(|r, c| j[(r, c)])
+    };
+    let lower: [f64; 6] =
+        std::array::from_fn(|i| chain.variables[i].lower.unwrap_or(f64::NEG_INFINITY));
+    let upper: [f64; 6] =
+        std::array::from_fn(|i| chain.variables[i].upper.unwrap_or(f64::INFINITY));
+    let revolute = [true; 6];
+    let model = Model {
+        fk,
+        jacobian,
+        task: &kinc_runtime::ik::Task::POSE,
+        lower: &lower,
+        upper: &upper,
+        revolute: &revolute,
+        hold: None,
+    };
+    let seeds: [[f64; 6]; 96] = kinc_runtime::ik::seeds(&lower, &upper, &revolute);
+    let mut out = Collect::<6>(Vec::new());
+    kinc_runtime::ik::numeric::<6, 96, _, _>(&target.to_matrix(), &model, &seeds, &mut out);
+    out.0
+}
+
+#[test]
+fn closed_forms_miss_nothing_a_numeric_search_finds() {
+    for file in [
+        "robots/ur5e.yaml",
+        "robots/irb2400.yaml",
+        "robots/puma560.yaml",
+        "robots/kr6r900_2.yaml",
+        "robots/stanford.yaml",
+    ] {
+        let chain = chain_of(file);
+        let analysis = Analysis::of(&chain);
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(5);
+        let mut found_by_search = 0;
+        for _ in 0..12 {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let closed: Vec<Vec<f64>> = solver
+                .solve(&target, None)
+                .into_iter()
+                .map(|s| s.q)
+                .collect();
+            for numeric in numeric_search(&chain, &target) {
+                found_by_search += 1;
+                assert!(
+                    closed.iter().any(|c| same(&chain, c, &numeric, 1e-6)),
+                    "{file}: the numeric search found {numeric:?}, which the closed form misses ({closed:?})"
+                );
+            }
+        }
+        assert!(
+            found_by_search > 12,
+            "{file}: the search found only {found_by_search} solutions"
+        );
+    }
+}
+
+#[test]
+fn solutions_container_never_overflows_silently() {
+    let pose = Ur5e::fk(&[0.0; 6]);
+    let s: Solutions<6, { Ur5e::IK_CAPACITY }> = Ur5e::ik(&pose);
+    assert!(!s.truncated() && !s.is_empty());
+}
