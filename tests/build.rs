@@ -29,7 +29,7 @@ fn main() {
         let stem = module_name(file);
         let _ = writeln!(
             index,
-            "#[allow(missing_docs, clippy::all)]\npub mod {stem} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{}.rs\"));\n}}\n",
+            "#[allow(missing_docs)]\npub mod {stem} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{}.rs\"));\n}}\n",
             file.file_stem()
                 .and_then(|s| s.to_str())
                 .unwrap_or_default()

@@ -166,7 +166,8 @@ fn compare_with_interpreter<K: InverseKinematics<N>, const N: usize>(
         ));
         return;
     }
-    for ((g, gs), (i, is)) in generated.0.iter().zip(&interpreted) {
+    for ((g, gs), candidate) in generated.0.iter().zip(&interpreted) {
+        let (i, is) = (&candidate.q, &candidate.singular);
         let d = g
             .iter()
             .zip(i)

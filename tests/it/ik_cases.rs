@@ -310,6 +310,7 @@ fn numeric_search(chain: &Chain, target: &Frame) -> Vec<[f64; 6]> {
         upper: &upper,
         revolute: &revolute,
         hold: None,
+        fk_sincos: None,
     };
     let seeds: [[f64; 6]; 96] = kinc_runtime::ik::seeds(&lower, &upper, &revolute);
     let mut out = Collect::<6>(Vec::new());

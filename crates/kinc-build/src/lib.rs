@@ -269,7 +269,7 @@ mod tests {
             .out_dir(dir.path())
             .quiet()
             .compile()
-            .unwrap_err();
+            .expect_err("the build must fail");
         let text = format!("{err:?}");
         assert!(text.contains("error[unknown-link]"), "{text}");
         assert!(text.contains("bad.yaml:4:"), "{text}");
@@ -292,7 +292,7 @@ mod tests {
             .out_dir(dir.path())
             .quiet()
             .compile()
-            .unwrap_err();
+            .expect_err("the build must fail");
         assert!(
             err.to_string().contains("no link or frame named `nowhere`"),
             "{err}"

@@ -139,6 +139,69 @@ impl<const N: usize, const CAP: usize> Solutions<N, CAP> {
     }
 }
 
+/// Up to `CAP` closed-form candidates: joint values with their sines and cosines (known from
+/// the subproblems, so checking a candidate by FK costs no trigonometry) and singular flags.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidates<const N: usize, const CAP: usize> {
+    q: [[f64; N]; CAP],
+    sin: [[f64; N]; CAP],
+    cos: [[f64; N]; CAP],
+    singular: [bool; CAP],
+    len: usize,
+}
+
+impl<const N: usize, const CAP: usize> Default for Candidates<N, CAP> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize, const CAP: usize> Candidates<N, CAP> {
+    /// No candidates.
+    pub const fn new() -> Self {
+        Candidates {
+            q: [[0.0; N]; CAP],
+            sin: [[0.0; N]; CAP],
+            cos: [[0.0; N]; CAP],
+            singular: [false; CAP],
+            len: 0,
+        }
+    }
+
+    /// Appends a candidate; returns `false` when full.
+    pub fn push(&mut self, q: [f64; N], sin: [f64; N], cos: [f64; N], singular: bool) -> bool {
+        if self.len == CAP {
+            return false;
+        }
+        self.q[self.len] = q;
+        self.sin[self.len] = sin;
+        self.cos[self.len] = cos;
+        self.singular[self.len] = singular;
+        self.len += 1;
+        true
+    }
+
+    /// Number of candidates.
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The joint values of the candidates.
+    pub fn as_slice(&self) -> &[[f64; N]] {
+        &self.q[..self.len]
+    }
+
+    /// `(q, sin q, cos q, singular)` for each candidate.
+    pub fn iter(&self) -> impl Iterator<Item = (&[f64; N], &[f64; N], &[f64; N], bool)> {
+        (0..self.len).map(|i| (&self.q[i], &self.sin[i], &self.cos[i], self.singular[i]))
+    }
+}
+
 impl<const N: usize, const CAP: usize> AsRef<[[f64; N]]> for Solutions<N, CAP> {
     fn as_ref(&self) -> &[[f64; N]] {
         self.as_slice()
@@ -299,6 +362,10 @@ where
     damped_least_squares(q, target, model, iterations, 1e-12, false)
 }
 
+/// Forward kinematics from joint values and their sines and cosines (see
+/// [`Model::fk_sincos`]).
+pub type FkSinCos<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [[f64; 4]; 4];
+
 /// The exact model and limits of a chain, as generated code passes them to [`finish`] and
 /// [`numeric`].
 pub struct Model<'a, const N: usize, F, J>
@@ -320,6 +387,10 @@ where
     pub revolute: &'a [bool; N],
     /// A joint that refinement must not move (the caller-given joint of a 7-DOF arm).
     pub hold: Option<usize>,
+    /// The tip pose from joint values and their sines and cosines (generated code's
+    /// `fk_matrix_sc`): when given, a candidate that is already a solution is accepted without
+    /// refinement or trigonometry.
+    pub fk_sincos: Option<FkSinCos<N>>,
 }
 
 /// Where solutions go: a [`Solutions`] container, or anything else that takes them.
@@ -334,10 +405,14 @@ impl<const N: usize, const CAP: usize> Sink<N> for Solutions<N, CAP> {
     }
 }
 
+/// A candidate whose FK matrix matches the target to this in every entry is a solution as it
+/// stands (rotation entries and metres; the task residual is then below ~2e-11).
+pub const EXACT: f64 = 1e-11;
+
 /// Checks and refines candidate solutions, brings them within the limits, and passes each
 /// distinct one to `out`.
 pub fn finish<const N: usize, const RAW: usize, F, J>(
-    raw: &Solutions<N, RAW>,
+    raw: &Candidates<N, RAW>,
     target: &[[f64; 4]; 4],
     model: &Model<'_, N, F, J>,
     out: &mut impl Sink<N>,
@@ -349,9 +424,16 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         return;
     }
     let mut accepted = Solutions::<N, RAW>::new();
-    for (q, singular) in raw.iter() {
+    for (q, sin, cos, singular) in raw.iter() {
         let mut q = *q;
-        let residual = refine(&mut q, target, model, REFINE_ITERATIONS);
+        let exact = model
+            .fk_sincos
+            .is_some_and(|fk| matches(&fk(&q, sin, cos), target, model.task));
+        let residual = if exact {
+            0.0
+        } else {
+            refine(&mut q, target, model, REFINE_ITERATIONS)
+        };
         // Written so that a NaN residual (from a non-finite target) is rejected too.
         if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {
             continue;
@@ -406,12 +488,25 @@ where
     rank_needed > 0 && sorted[rank_needed - 1] > 1e-12 * sorted[0].max(f64::MIN_POSITIVE)
 }
 
+/// Whether every entry of `actual` that the task constrains matches `target` within [`EXACT`]
+/// (a full pose compares all twelve entries; a partial task falls back to the residual).
+fn matches(actual: &[[f64; 4]; 4], target: &[[f64; 4]; 4], task: &Task) -> bool {
+    if task.count == 6 {
+        (0..3).all(|r| (0..4).all(|c| (actual[r][c] - target[r][c]).abs() <= EXACT))
+    } else {
+        let (p, r) = task.residual(target, actual);
+        p <= EXACT && r <= EXACT
+    }
+}
+
 fn same<const N: usize>(a: &[f64; N], b: &[f64; N], revolute: &[bool; N]) -> bool {
     (0..N).all(|i| {
-        let d = if revolute[i] {
-            wrap(a[i] - b[i])
+        let d = a[i] - b[i];
+        // Both are already within the limits; only a difference near 2π needs wrapping.
+        let d = if revolute[i] && d.abs() > core::f64::consts::PI {
+            wrap(d)
         } else {
-            a[i] - b[i]
+            d
         };
         d.abs() <= DUPLICATE
     })
@@ -566,12 +661,12 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let mut raw = Solutions::<N, RAW>::new();
+    let mut raw = Candidates::<N, RAW>::new();
     for seed in seeds {
         let mut q = *seed;
         let residual = damped_least_squares(&mut q, target, model, 100, 1e-3, true);
         if residual <= ACCEPT && q.iter().all(|x| x.is_finite()) {
-            raw.push(q, false);
+            raw.push(q, [0.0; N], [1.0; N], false);
         }
     }
     finish(&raw, target, model, out);
@@ -743,11 +838,15 @@ mod tests {
             upper: &[TAU, 2.0],
             revolute: &[true, true],
             hold: None,
+            fk_sincos: None,
         };
-        let mut raw = Solutions::<2, 4>::new();
-        raw.push([0.4 + 1e-4, 1.1 - 2e-4], false); // nearly right: refined
-        raw.push([0.4 + TAU, 1.1], false); // the same solution, wrapped
-        raw.push([3.0, 3.0], false); // wrong: dropped
+        let mut raw = Candidates::<2, 4>::new();
+        let trig = |q: [f64; 2]| (q.map(f64::sin), q.map(f64::cos));
+        for q in [[0.4 + 1e-4, 1.1 - 2e-4], [0.4 + TAU, 1.1], [3.0, 3.0]] {
+            // Nearly right: refined; the same solution wrapped: merged; wrong: dropped.
+            let (s, c) = trig(q);
+            raw.push(q, s, c, false);
+        }
         let mut out = Solutions::<2, 8>::new();
         finish(&raw, &target, &model, &mut out);
         assert_eq!(out.len(), 1, "{:?}", out.as_slice());
@@ -772,6 +871,7 @@ mod tests {
             upper: &[3.2, 3.2],
             revolute: &[true, true],
             hold: None,
+            fk_sincos: None,
         };
         let seeds: [[f64; 2]; 12] = seeds(model.lower, model.upper, model.revolute);
         let mut out = Solutions::<2, 16>::new();

@@ -48,13 +48,20 @@ impl Root {
     pub fn from_cos_sin(c: f64, s: f64) -> Root {
         let r = (c * c + s * s).sqrt();
         if r > 0.0 {
-            Root {
-                value: s.atan2(c),
-                sin: s / r,
-                cos: c / r,
-            }
+            let inverse = 1.0 / r;
+            Root::from_unit(c * inverse, s * inverse)
         } else {
             Root::ZERO
+        }
+    }
+
+    /// An angle from a cosine and sine that are already a unit pair.
+    #[inline]
+    pub fn from_unit(c: f64, s: f64) -> Root {
+        Root {
+            value: atan2(s, c),
+            sin: s,
+            cos: c,
         }
     }
 
@@ -73,6 +80,22 @@ impl Root {
             sin: 0.0,
             cos: 1.0,
         }
+    }
+
+    /// `self + other` (wrapped), its sine and cosine by the angle-addition formulas.
+    #[inline]
+    pub fn plus(self, other: Root) -> Root {
+        Root {
+            value: wrap(self.value + other.value),
+            sin: self.sin * other.cos + self.cos * other.sin,
+            cos: self.cos * other.cos - self.sin * other.sin,
+        }
+    }
+
+    /// `self − other` (wrapped), its sine and cosine by the angle-addition formulas.
+    #[inline]
+    pub fn minus(self, other: Root) -> Root {
+        self.plus(-other)
     }
 
     /// The zero angle.
@@ -161,6 +184,55 @@ impl Roots {
     }
 }
 
+/// `atan(k/8)` for `k = 0..=8`.
+const ATAN_EIGHTHS: [f64; 9] = [
+    0.0,
+    0.12435499454676144,
+    0.24497866312686414,
+    0.35877067027057225,
+    0.4636476090008061,
+    0.5585993153435624,
+    0.6435011087932844,
+    0.7188299996216245,
+    core::f64::consts::FRAC_PI_4,
+];
+
+/// `atan2(y, x)` to within about 2 ulp, several times cheaper than the C library's: the ratio
+/// of the smaller to the larger magnitude `t ∈ [0, 1]` is moved to the nearest eighth `c`,
+/// `atan t = atan c + atan((t − c)/(1 + t c))`, and the remainder (below 1/16) takes a
+/// seven-term series (truncation below 1e-19). Non-finite input falls back to `f64::atan2`.
+#[inline]
+pub fn atan2(y: f64, x: f64) -> f64 {
+    use core::f64::consts::{FRAC_PI_2, PI};
+    let (ax, ay) = (x.abs(), y.abs());
+    if !(ax.is_finite() && ay.is_finite()) || (ax == 0.0 && ay == 0.0) {
+        return y.atan2(x);
+    }
+    let swap = ay > ax;
+    let t = if swap { ax / ay } else { ay / ax };
+    // t ∈ [0, 1], so truncating t·8 + ½ rounds to the nearest eighth (a cast, not `round`,
+    // which is a library call without SSE4.1).
+    let k = ((t * 8.0 + 0.5) as usize).min(8);
+    let c = k as f64 * 0.125;
+    let u = (t - c) / (1.0 + t * c);
+    let u2 = u * u;
+    // u − u³/3 + u⁵/5 − u⁷/7 + u⁹/9 − u¹¹/11 + u¹³/13
+    let series = u
+        * (1.0
+            + u2 * (-1.0 / 3.0
+                + u2 * (1.0 / 5.0
+                    + u2 * (-1.0 / 7.0
+                        + u2 * (1.0 / 9.0 + u2 * (-1.0 / 11.0 + u2 * (1.0 / 13.0)))))));
+    let mut angle = ATAN_EIGHTHS[k] + series;
+    if swap {
+        angle = FRAC_PI_2 - angle;
+    }
+    if x < 0.0 {
+        angle = PI - angle;
+    }
+    if y < 0.0 { -angle } else { angle }
+}
+
 /// `R(k, θ)·p` by Rodrigues' formula (`k` unit).
 #[inline]
 pub fn rotate(k: &Vector3<f64>, theta: f64, p: &Vector3<f64>) -> Vector3<f64> {
@@ -175,11 +247,21 @@ pub fn rotate_sc(k: &Vector3<f64>, s: f64, c: f64, p: &Vector3<f64>) -> Vector3<
     p * c + k.cross(p) * s + k * (kp * (1.0 - c))
 }
 
-/// Wraps an angle into `(-π, π]`.
+/// Wraps an angle into `(-π, π]` (cheaply: no `fmod` for angles already in range).
 #[inline]
 pub fn wrap(theta: f64) -> f64 {
     use core::f64::consts::{PI, TAU};
-    let mut t = theta % TAU;
+    if theta > -PI && theta <= PI {
+        return theta;
+    }
+    let turns = theta / TAU;
+    // Nearest integer without `round` (a library call without SSE4.1); |turns| is small here.
+    let turns = if turns >= 0.0 {
+        (turns + 0.5) as i64
+    } else {
+        (turns - 0.5) as i64
+    } as f64;
+    let mut t = theta - TAU * turns;
     if t > PI {
         t -= TAU;
     } else if t <= -PI {
@@ -195,11 +277,20 @@ pub fn wrap(theta: f64) -> f64 {
 pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
     let a = p1 - k * k.dot(p1);
     let b = p2 - k * k.dot(p2);
-    let scale = p1.norm().max(p2.norm()).max(f64::MIN_POSITIVE);
-    if a.norm() <= TOLERANCE * scale || b.norm() <= TOLERANCE * scale {
+    // Squared magnitudes: no square roots on the common path.
+    let (aa, bb) = (a.norm_squared(), b.norm_squared());
+    let scale = p1
+        .norm_squared()
+        .max(p2.norm_squared())
+        .max(f64::MIN_POSITIVE);
+    let tiny = TOLERANCE * TOLERANCE * scale;
+    if aa <= tiny || bb <= tiny {
         return Roots::one(Root::ZERO, true);
     }
-    Roots::one(Root::from_cos_sin(a.dot(&b), k.dot(&a.cross(&b))), false)
+    // (a·b, k·(a×b)) = ‖a‖‖b‖ (cos θ, sin θ).
+    let inverse = 1.0 / (aa * bb).sqrt();
+    let (c, s) = (a.dot(&b) * inverse, k.dot(&a.cross(&b)) * inverse);
+    Roots::one(Root::from_unit(c, s), false)
 }
 
 /// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: two solutions, one (tangent, or the
@@ -212,7 +303,7 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
     let a = h.dot(&(p - k * kp));
     let b = h.dot(&k.cross(p));
     let r = (a * a + b * b).sqrt();
-    let scale = h.norm() * p.norm() + d.abs();
+    let scale = (h.norm_squared() * p.norm_squared()).sqrt() + d.abs();
     let rhs = d - c_term;
     if r <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
         return if rhs.abs() <= TOLERANCE * scale.max(f64::MIN_POSITIVE) {
@@ -222,8 +313,9 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
         };
     }
     // A cos θ + B sin θ = r cos(θ − φ) with cos φ = A/r, sin φ = B/r.
-    let (cos_phi, sin_phi) = (a / r, b / r);
-    let cosine = rhs / r;
+    let inverse = 1.0 / r;
+    let (cos_phi, sin_phi) = (a * inverse, b * inverse);
+    let cosine = rhs * inverse;
     if cosine.abs() > 1.0 + SLACK {
         return Roots::NONE;
     }
@@ -253,11 +345,12 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
     }
     let sine = (1.0 - cosine * cosine).sqrt();
     // θ = φ ± δ with cos δ = cosine, sin δ = sine.
-    let plus = Root::from_cos_sin(
+    // Products of unit pairs are unit pairs: no normalisation needed.
+    let plus = Root::from_unit(
         cos_phi * cosine - sin_phi * sine,
         sin_phi * cosine + cos_phi * sine,
     );
-    let minus = Root::from_cos_sin(
+    let minus = Root::from_unit(
         cos_phi * cosine + sin_phi * sine,
         sin_phi * cosine - cos_phi * sine,
     );
@@ -406,6 +499,29 @@ mod tests {
         (0..n)
             .map(|_| Vector3::new(next(), next(), next()))
             .collect()
+    }
+
+    #[test]
+    fn atan2_agrees_with_the_c_library() {
+        let mut worst: f64 = 0.0;
+        for (i, v) in vectors(9, 20_000).iter().enumerate() {
+            let scale = [1e-300, 1e-8, 1.0, 1e8, 1e300][i % 5];
+            let (y, x) = (v.x * scale, v.y * scale);
+            worst = worst.max((atan2(y, x) - y.atan2(x)).abs());
+        }
+        assert!(worst < 5e-16, "{worst:e}");
+        for (y, x) in [
+            (0.0, 1.0),
+            (1.0, 0.0),
+            (0.0, -1.0),
+            (-1.0, 0.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+        ] {
+            assert!((atan2(y, x) - f64::atan2(y, x)).abs() < 5e-16, "{y} {x}");
+        }
+        assert!(atan2(f64::NAN, 1.0).is_nan());
+        assert_eq!(atan2(0.0, 0.0), 0.0);
     }
 
     #[test]

@@ -95,15 +95,30 @@ fn chain_items(
     let tip = &chain.tip;
 
     let tip_frame = kinematics.tip();
-    let fk_body = function_body(&kinematics.dag, &tip_frame.entries(), &labels);
+    let fk_body = function_body(
+        &kinematics.dag,
+        &tip_frame.entries(),
+        &labels,
+        Trig::FromAngles,
+    );
     let fk_result = matrix(&fk_body.results);
+    let sc_body = function_body(&kinematics.dag, &tip_frame.entries(), &labels, Trig::Given);
+    let sc_result = matrix(&sc_body.results);
+    let sc_q = sc_body.parameter();
+    let (sc_s, sc_c) = sc_body.trig_parameters();
+    let sc_stmts = &sc_body.statements;
 
     let frame_outputs: Vec<Id> = kinematics.frames.iter().flat_map(|f| f.entries()).collect();
-    let frames_body = function_body(&kinematics.dag, &frame_outputs, &labels);
+    let frames_body = function_body(&kinematics.dag, &frame_outputs, &labels, Trig::FromAngles);
     let frame_results = frames_body.results.chunks(12).map(matrix);
 
     let jacobian_outputs: Vec<Id> = kinematics.jacobian.iter().flatten().copied().collect();
-    let jacobian_body = function_body(&kinematics.dag, &jacobian_outputs, &labels);
+    let jacobian_body = function_body(
+        &kinematics.dag,
+        &jacobian_outputs,
+        &labels,
+        Trig::FromAngles,
+    );
     let columns = jacobian_body.results.chunks(6).map(|c| quote!([#(#c),*]));
 
     let (fk_q, frames_q, jacobian_q) = (
@@ -126,6 +141,7 @@ fn chain_items(
         #[derive(Debug, Clone, Copy, Default)]
         pub struct #name;
 
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
             /// Number of joint variables.
             pub const DOF: usize = #n;
@@ -151,6 +167,15 @@ fn chain_items(
             pub fn fk_matrix(#fk_q: &[f64; #n]) -> [[f64; 4]; 4] {
                 #(#fk_stmts)*
                 #fk_result
+            }
+
+            /// `fk_matrix` from the joints' sines `s` and cosines `c` (read for revolute joints;
+            /// prismatic joints read `q`): IK checks its candidates with it, without
+            /// trigonometry.
+            #[inline]
+            pub fn fk_matrix_sc(#sc_q: &[f64; #n], #sc_s: &[f64; #n], #sc_c: &[f64; #n]) -> [[f64; 4]; 4] {
+                #(#sc_stmts)*
+                #sc_result
             }
 
             /// The tip pose in the base frame.
@@ -185,6 +210,7 @@ fn chain_items(
 
         #ik_trait
 
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #rt::Kinematics<#n> for #name {
             const BASE: &'static str = Self::BASE;
             const TIP: &'static str = Self::TIP;
@@ -274,11 +300,21 @@ fn axis_name(axis: &nalgebra::Vector3<f64>) -> String {
     format!("[{}, {}, {}]", axis.x, axis.y, axis.z)
 }
 
+/// Where a generated function takes its joints' sines and cosines from.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Trig {
+    /// Computed from `q` (`sin_cos` per joint).
+    FromAngles,
+    /// Read from the caller's arrays `s` and `c` (angles whose IK already knows them).
+    Given,
+}
+
 /// The statements and result expressions of one generated function.
 struct Body {
     statements: Vec<TokenStream>,
     results: Vec<TokenStream>,
     uses_q: bool,
+    uses_trig: bool,
 }
 
 impl Body {
@@ -290,11 +326,20 @@ impl Body {
             format_ident!("_q")
         }
     }
+
+    /// The names of the sine and cosine parameters (`_s`, `_c` when unused).
+    fn trig_parameters(&self) -> (Ident, Ident) {
+        if self.uses_trig {
+            (format_ident!("s"), format_ident!("c"))
+        } else {
+            (format_ident!("_s"), format_ident!("_c"))
+        }
+    }
 }
 
 /// Emits the live part of `dag` needed for `outputs`: `let` bindings for shared values and
 /// `sin_cos` pairs, single-use values inlined, a comment where each joint's block begins.
-fn function_body(dag: &Dag, outputs: &[Id], labels: &[String]) -> Body {
+fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Body {
     let live = dag.live(outputs);
     let mut uses = dag.use_counts(&live);
     for &o in outputs {
@@ -305,6 +350,8 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String]) -> Body {
         names: HashMap::new(),
         statements: Vec::new(),
         uses_q: false,
+        uses_trig: false,
+        trig,
     };
     let mut block = None;
     let mut temporaries: u32 = 0;
@@ -348,6 +395,7 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String]) -> Body {
         statements: emitter.statements,
         results,
         uses_q: emitter.uses_q,
+        uses_trig: emitter.uses_trig,
     }
 }
 
@@ -356,6 +404,8 @@ struct Emitter<'a> {
     names: HashMap<Id, Ident>,
     statements: Vec<TokenStream>,
     uses_q: bool,
+    uses_trig: bool,
+    trig: Trig,
 }
 
 impl Emitter<'_> {
@@ -373,11 +423,22 @@ impl Emitter<'_> {
             format!("{}_{}", angle.variable + 1, slot)
         };
         let (s, c) = (format_ident!("s{}", suffix), format_ident!("c{}", suffix));
-        let argument = self.angle(angle.variable, angle.scale, angle.offset);
-        let statement = match (sin, cos) {
-            (Some(_), Some(_)) => quote!(let (#s, #c) = #argument.sin_cos();),
-            (Some(_), None) => quote!(let #s = #argument.sin();),
-            (None, _) => quote!(let #c = #argument.cos();),
+        let plain = angle.scale == 1.0 && angle.offset == 0.0;
+        let statement = if self.trig == Trig::Given && plain {
+            self.uses_trig = true;
+            let i = Literal::usize_unsuffixed(angle.variable);
+            match (sin, cos) {
+                (Some(_), Some(_)) => quote!(let (#s, #c) = (s[#i], c[#i]);),
+                (Some(_), None) => quote!(let #s = s[#i];),
+                (None, _) => quote!(let #c = c[#i];),
+            }
+        } else {
+            let argument = self.angle(angle.variable, angle.scale, angle.offset);
+            match (sin, cos) {
+                (Some(_), Some(_)) => quote!(let (#s, #c) = #argument.sin_cos();),
+                (Some(_), None) => quote!(let #s = #argument.sin();),
+                (None, _) => quote!(let #c = #argument.cos();),
+            }
         };
         self.statements.push(statement);
         if let Some(id) = sin {
@@ -467,6 +528,10 @@ impl Emitter<'_> {
 /// A float literal (negative values as a negated literal; non-finite values as constants).
 pub(crate) fn float(x: f64) -> TokenStream {
     let x = if x == 0.0 { 0.0 } else { x };
+    if let Some(name) = named_constant(x.abs()) {
+        let name = format_ident!("{}", name);
+        return if x < 0.0 { quote!(-::core::f64::consts::#name) } else { quote!(::core::f64::consts::#name) };
+    }
     if x.is_nan() {
         quote!(f64::NAN)
     } else if x == f64::INFINITY {
@@ -480,6 +545,24 @@ pub(crate) fn float(x: f64) -> TokenStream {
         let lit = Literal::f64_unsuffixed(x);
         quote!(#lit)
     }
+}
+
+/// The `core::f64::consts` name of a value that is exactly one of the common constants (so
+/// generated code reads `TAU` rather than `6.283185307179586`).
+fn named_constant(x: f64) -> Option<&'static str> {
+    use std::f64::consts::*;
+    let table = [
+        (PI, "PI"),
+        (TAU, "TAU"),
+        (FRAC_PI_2, "FRAC_PI_2"),
+        (FRAC_PI_3, "FRAC_PI_3"),
+        (FRAC_PI_4, "FRAC_PI_4"),
+        (FRAC_PI_6, "FRAC_PI_6"),
+        (FRAC_PI_8, "FRAC_PI_8"),
+        (FRAC_1_SQRT_2, "FRAC_1_SQRT_2"),
+        (SQRT_2, "SQRT_2"),
+    ];
+    table.iter().find(|(value, _)| *value == x).map(|(_, name)| *name)
 }
 
 fn optional(x: Option<f64>) -> TokenStream {

@@ -60,12 +60,12 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
             let candidates = quote! {
                 /// The closed form's candidates for `target`, from the ideal geometry, before the
                 /// checks, refinement and limits that `ik` applies.
-                pub fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::ik::Solutions<#n, #raw>) {
+                pub fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::ik::Candidates<#n, #raw>) {
                     #body
                 }
             };
             let solve = quote! {
-                let mut raw = #rt::ik::Solutions::<#n, #raw>::new();
+                let mut raw = #rt::ik::Candidates::<#n, #raw>::new();
                 Self::ik_candidates(target, free, &mut raw);
                 let mut out = #rt::ik::Solutions::new();
                 #rt::ik::finish(&raw, target, &model, &mut out);
@@ -159,6 +159,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                 upper: &Self::UPPER,
                 revolute: &Self::REVOLUTE,
                 hold: Self::FREE_JOINT,
+                fk_sincos: Some(Self::fk_matrix_sc),
             };
             #solve
         }
@@ -184,9 +185,9 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
     let candidates_impl = if analysis.plan.is_some() {
         quote! {
             fn candidates(target: &[[f64; 4]; 4], free: f64, out: &mut dyn #rt::ik::Sink<#n>) {
-                let mut raw = #rt::ik::Solutions::<#n, #capacity>::new();
+                let mut raw = #rt::ik::Candidates::<#n, #capacity>::new();
                 Self::ik_candidates(target, free, &mut raw);
-                for (q, singular) in raw.iter() {
+                for (q, _, _, singular) in raw.iter() {
                     out.push(*q, singular);
                 }
             }
@@ -195,6 +196,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         TokenStream::new()
     };
     let trait_impl = quote! {
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #rt::InverseKinematics<#n> for #name {
             const IK_CLASS: &'static str = Self::IK_CLASS;
             const FREE_JOINT: Option<usize> = Self::FREE_JOINT;
@@ -264,8 +266,8 @@ fn candidate_body(plan: &Plan, chain: &Chain) -> TokenStream {
     let free = match plan.free {
         Some(f) => {
             let th = emitter.theta(f.theta);
-            let sign = float(f.sign);
-            quote!(let #th = sp::Root::angle(#sign * free);)
+            let value = if f.sign < 0.0 { quote!(-free) } else { quote!(free) };
+            quote!(let #th = sp::Root::angle(#value);)
         }
         None => TokenStream::new(),
     };
@@ -393,16 +395,28 @@ impl Emitter<'_> {
     /// Steps `index..` as nested code.
     fn steps(&self, index: usize) -> TokenStream {
         let Some(step) = self.plan.steps.get(index) else {
-            let outputs = self.plan.outputs.iter().map(|o| {
-                let th = self.theta(o.theta);
-                if o.sign == 1.0 {
-                    quote!(#th.value)
-                } else {
-                    quote!(-#th.value)
-                }
-            });
+            // q = ±θ, so sin q = ±sin θ and cos q = cos θ.
+            let signed = |field: TokenStream, negate: bool| -> Vec<TokenStream> {
+                self.plan
+                    .outputs
+                    .iter()
+                    .map(|o| {
+                        let th = self.theta(o.theta);
+                        if o.sign == 1.0 || !negate {
+                            quote!(#th.#field)
+                        } else {
+                            quote!(-#th.#field)
+                        }
+                    })
+                    .collect()
+            };
+            let (q, sin, cos) = (
+                signed(quote!(value), true),
+                signed(quote!(sin), true),
+                signed(quote!(cos), false),
+            );
             return quote! {
-                out.push([#(#outputs),*], singular);
+                out.push([#(#q),*], [#(#sin),*], [#(#cos),*], singular);
             };
         };
         let rest = self.steps(index + 1);
@@ -504,11 +518,29 @@ impl Emitter<'_> {
                 angle,
             } => {
                 let th = self.theta(*t);
-                let value = self.scalar(value);
-                let root = if *angle {
-                    quote!(sp::Root::angle(sp::wrap(#value)))
-                } else {
-                    quote!(sp::Root::length(#value))
+                let root = match (angle, value.angle_sum()) {
+                    (true, Some(terms)) => {
+                        // Σ ±θ by the angle-addition formulas: no trigonometry.
+                        let mut sum: Option<TokenStream> = None;
+                        for (positive, term) in terms {
+                            let r = self.theta(term);
+                            sum = Some(match (sum, positive) {
+                                (None, true) => quote!(#r),
+                                (None, false) => quote!((-#r)),
+                                (Some(s), true) => quote!(#s.plus(#r)),
+                                (Some(s), false) => quote!(#s.minus(#r)),
+                            });
+                        }
+                        sum.unwrap_or_else(|| quote!(sp::Root::ZERO))
+                    }
+                    (true, None) => {
+                        let value = self.scalar(value);
+                        quote!(sp::Root::angle(sp::wrap(#value)))
+                    }
+                    (false, _) => {
+                        let value = self.scalar(value);
+                        quote!(sp::Root::length(#value))
+                    }
                 };
                 quote! {
                     #comment
@@ -647,14 +679,14 @@ impl Emitter<'_> {
                 let (a, b) = (self.scalar_expr(a).operand(), self.scalar_expr(b).operand());
                 Expr::compound(quote!(#a - #b))
             }
-            S::Times(k, a) => {
-                let (k, a) = (
-                    Expr::atom(float(*k)).operand(),
-                    self.scalar_expr(a).operand(),
-                );
-                Expr::compound(quote!(#k * #a))
+            S::Times(k, a) if *k == -1.0 => {
+                let a = self.scalar_expr(a).operand();
+                Expr::compound(quote!(-#a))
             }
-        }
+            S::Times(k, a) => {
+                let (k, a) = (Expr::atom(float(*k)).operand(), self.scalar_expr(a).operand());
+                Expr::compound(quote!(#k * #a))
+            }        }
     }
 }
 

@@ -724,14 +724,15 @@ impl<'a> Solver<'a> {
             upper: &upper,
             revolute: &revolute,
             hold: self.analysis.free,
+            fk_sincos: None,
         };
         let target_matrix = target.to_matrix();
         let mut out = Collect::<N>(Vec::new());
         match &self.analysis.plan {
             Some(plan) => {
-                let mut raw = kinc_runtime::ik::Solutions::<N, 64>::new();
-                for (q, singular) in plan.run(target, free.unwrap_or(0.0)) {
-                    raw.push(array(&q), singular);
+                let mut raw = kinc_runtime::ik::Candidates::<N, 64>::new();
+                for c in plan.run(target, free.unwrap_or(0.0)) {
+                    raw.push(array(&c.q), array(&c.sin), array(&c.cos), c.singular);
                 }
                 kinc_runtime::ik::finish(&raw, &target_matrix, &model, &mut out);
             }

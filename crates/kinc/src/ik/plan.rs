@@ -24,7 +24,7 @@
 //! };
 //! let target = kinc::geom::Frame::translation(Vector3::new(0.0, 1.0, 0.0));
 //! let solutions = plan.run(&target, 0.0);
-//! assert!((solutions[0].0[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+//! assert!((solutions[0].q[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
 //! ```
 
 use crate::geom::Frame;
@@ -265,6 +265,28 @@ impl S {
         }
     }
 
+    /// The expression as a sum `Σ ±θ_i` of θ registers (first term positive), when it is
+    /// one: angles that are sums of solved angles get their sine and cosine by the
+    /// angle-addition formulas instead of trigonometry.
+    pub fn angle_sum(&self) -> Option<Vec<(bool, usize)>> {
+        fn collect(s: &S, positive: bool, out: &mut Vec<(bool, usize)>) -> bool {
+            match s {
+                S::Theta(t) => {
+                    out.push((positive, *t));
+                    true
+                }
+                S::Add(a, b) => collect(a, positive, out) && collect(b, positive, out),
+                S::Sub(a, b) => collect(a, positive, out) && collect(b, !positive, out),
+                S::Times(k, a) if *k == 1.0 || *k == -1.0 => {
+                    collect(a, positive == (*k == 1.0), out)
+                }
+                _ => false,
+            }
+        }
+        let mut terms = Vec::new();
+        collect(self, true, &mut terms).then_some(terms)
+    }
+
     /// Whether the expression reads θ register `theta`.
     pub fn uses_theta(&self, theta: usize) -> bool {
         match self {
@@ -432,8 +454,18 @@ pub struct Plan {
     pub free: Option<Output>,
 }
 
-/// One candidate solution from [`Plan::run`]: the chain variables and the singular flag.
-pub type Candidate = (Vec<f64>, bool);
+/// One candidate solution from [`Plan::run`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Candidate {
+    /// The chain variables.
+    pub q: Vec<f64>,
+    /// Their sines (revolute joints).
+    pub sin: Vec<f64>,
+    /// Their cosines (revolute joints).
+    pub cos: Vec<f64>,
+    /// Whether a subproblem was degenerate, tangent or least-squares.
+    pub singular: bool,
+}
 
 impl Plan {
     /// The largest number of candidates the plan can produce.
@@ -464,12 +496,13 @@ impl Plan {
 
     fn execute(&self, index: usize, env: &mut Env, singular: bool, out: &mut Vec<Candidate>) {
         let Some(step) = self.steps.get(index) else {
-            let q = self
-                .outputs
-                .iter()
-                .map(|o| o.sign * env.thetas[o.theta].value)
-                .collect();
-            out.push((q, singular));
+            let roots = || self.outputs.iter().map(|o| (o.sign, env.thetas[o.theta]));
+            out.push(Candidate {
+                q: roots().map(|(sign, r)| sign * r.value).collect(),
+                sin: roots().map(|(sign, r)| sign * r.sin).collect(),
+                cos: roots().map(|(_, r)| r.cos).collect(),
+                singular,
+            });
             return;
         };
         let mut branch = |env: &mut Env, roots: Roots, theta: usize| {
