@@ -530,7 +530,11 @@ pub(crate) fn float(x: f64) -> TokenStream {
     let x = if x == 0.0 { 0.0 } else { x };
     if let Some(name) = named_constant(x.abs()) {
         let name = format_ident!("{}", name);
-        return if x < 0.0 { quote!(-::core::f64::consts::#name) } else { quote!(::core::f64::consts::#name) };
+        return if x < 0.0 {
+            quote!(-::core::f64::consts::#name)
+        } else {
+            quote!(::core::f64::consts::#name)
+        };
     }
     if x.is_nan() {
         quote!(f64::NAN)
@@ -562,7 +566,10 @@ fn named_constant(x: f64) -> Option<&'static str> {
         (FRAC_1_SQRT_2, "FRAC_1_SQRT_2"),
         (SQRT_2, "SQRT_2"),
     ];
-    table.iter().find(|(value, _)| *value == x).map(|(_, name)| *name)
+    table
+        .iter()
+        .find(|(value, _)| *value == x)
+        .map(|(_, name)| *name)
 }
 
 fn optional(x: Option<f64>) -> TokenStream {

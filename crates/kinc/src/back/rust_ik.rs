@@ -266,7 +266,11 @@ fn candidate_body(plan: &Plan, chain: &Chain) -> TokenStream {
     let free = match plan.free {
         Some(f) => {
             let th = emitter.theta(f.theta);
-            let value = if f.sign < 0.0 { quote!(-free) } else { quote!(free) };
+            let value = if f.sign < 0.0 {
+                quote!(-free)
+            } else {
+                quote!(free)
+            };
             quote!(let #th = sp::Root::angle(#value);)
         }
         None => TokenStream::new(),
@@ -684,9 +688,13 @@ impl Emitter<'_> {
                 Expr::compound(quote!(-#a))
             }
             S::Times(k, a) => {
-                let (k, a) = (Expr::atom(float(*k)).operand(), self.scalar_expr(a).operand());
+                let (k, a) = (
+                    Expr::atom(float(*k)).operand(),
+                    self.scalar_expr(a).operand(),
+                );
                 Expr::compound(quote!(#k * #a))
-            }        }
+            }
+        }
     }
 }
 
