@@ -106,8 +106,11 @@ impl ChainVisitor for NumericCheck {
         let mut batch_out = vec![[[0.0; 4]; 4]; batch_in.len()];
         K::fk_batch(&batch_in, &mut batch_out);
         for (q, pose) in batch_in.iter().zip(&batch_out) {
-            if *pose != K::fk_matrix(q) {
-                self.fail(format!("{label}: fk_batch differs from fk_matrix at {q:?}"));
+            let d = max_matrix_difference(pose, &K::fk_matrix(q));
+            if d > TOLERANCE {
+                self.fail(format!(
+                    "{label}: fk_batch differs from fk_matrix by {d:e} at {q:?}"
+                ));
             }
         }
     }

@@ -426,6 +426,11 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
     let mut accepted = Solutions::<N, RAW>::new();
     for (q, sin, cos, singular) in raw.iter() {
         let mut q = *q;
+        // A candidate far outside the limits cannot be refined into them: skip its checks.
+        let mut limited = q;
+        if !within_limits_by(&mut limited, model, PREFILTER) {
+            continue;
+        }
         let exact = model
             .fk_sincos
             .is_some_and(|fk| matches(&fk(&q, sin, cos), target, model.task));
@@ -520,6 +525,22 @@ where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
+    within_limits_by(q, model, LIMIT_SLACK)
+}
+
+/// Candidates further than this outside a limit are dropped before they are checked.
+const PREFILTER: f64 = 1e-2;
+
+/// [`within_limits`] with a given slack.
+fn within_limits_by<const N: usize, F, J>(
+    q: &mut [f64; N],
+    model: &Model<'_, N, F, J>,
+    slack: f64,
+) -> bool
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
     for (i, value) in q.iter_mut().enumerate() {
         let (lo, hi) = (model.lower[i], model.upper[i]);
         let candidates: &[f64] = if model.revolute[i] {
@@ -530,7 +551,7 @@ where
         };
         let Some(v) = candidates
             .iter()
-            .map(|shift| clamp_slack(*value + shift, lo, hi))
+            .map(|shift| clamp_by(*value + shift, lo, hi, slack))
             .find(|v| *v >= lo && *v <= hi)
         else {
             return false;
@@ -541,9 +562,14 @@ where
 }
 
 fn clamp_slack(v: f64, lo: f64, hi: f64) -> f64 {
-    if v < lo && v >= lo - LIMIT_SLACK {
+    clamp_by(v, lo, hi, LIMIT_SLACK)
+}
+
+/// `v` moved onto the nearer limit when it is outside by at most `slack`.
+fn clamp_by(v: f64, lo: f64, hi: f64, slack: f64) -> f64 {
+    if v < lo && v >= lo - slack {
         lo
-    } else if v > hi && v <= hi + LIMIT_SLACK {
+    } else if v > hi && v <= hi + slack {
         hi
     } else {
         v

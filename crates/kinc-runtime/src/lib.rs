@@ -43,6 +43,7 @@
 #![no_std]
 
 pub mod ik;
+pub mod lanes;
 pub mod subproblem;
 
 pub use nalgebra;

@@ -44,7 +44,7 @@ pub struct Root {
 
 impl Root {
     /// An angle from its cosine and sine (not necessarily normalised).
-    #[inline]
+    #[inline(always)]
     pub fn from_cos_sin(c: f64, s: f64) -> Root {
         let r = (c * c + s * s).sqrt();
         if r > 0.0 {
@@ -56,7 +56,7 @@ impl Root {
     }
 
     /// An angle from a cosine and sine that are already a unit pair.
-    #[inline]
+    #[inline(always)]
     pub fn from_unit(c: f64, s: f64) -> Root {
         Root {
             value: atan2(s, c),
@@ -201,15 +201,17 @@ const ATAN_EIGHTHS: [f64; 9] = [
 /// of the smaller to the larger magnitude `t ∈ [0, 1]` is moved to the nearest eighth `c`,
 /// `atan t = atan c + atan((t − c)/(1 + t c))`, and the remainder (below 1/16) takes a
 /// seven-term series (truncation below 1e-19). Non-finite input falls back to `f64::atan2`.
-#[inline]
+#[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
     use core::f64::consts::{FRAC_PI_2, PI};
     let (ax, ay) = (x.abs(), y.abs());
     if !(ax.is_finite() && ay.is_finite()) || (ax == 0.0 && ay == 0.0) {
         return y.atan2(x);
     }
+    // Branch-free: with random signs the branches would be mispredicted half the time.
     let swap = ay > ax;
-    let t = if swap { ax / ay } else { ay / ax };
+    let (small, large) = (select(swap, ax, ay), select(swap, ay, ax));
+    let t = small / large;
     // t ∈ [0, 1], so truncating t·8 + ½ rounds to the nearest eighth (a cast, not `round`,
     // which is a library call without SSE4.1).
     let k = ((t * 8.0 + 0.5) as usize).min(8);
@@ -223,25 +225,28 @@ pub fn atan2(y: f64, x: f64) -> f64 {
                 + u2 * (1.0 / 5.0
                     + u2 * (-1.0 / 7.0
                         + u2 * (1.0 / 9.0 + u2 * (-1.0 / 11.0 + u2 * (1.0 / 13.0)))))));
-    let mut angle = ATAN_EIGHTHS[k] + series;
-    if swap {
-        angle = FRAC_PI_2 - angle;
-    }
-    if x < 0.0 {
-        angle = PI - angle;
-    }
-    if y < 0.0 { -angle } else { angle }
+    let angle = ATAN_EIGHTHS[k] + series;
+    let angle = select(swap, FRAC_PI_2 - angle, angle);
+    let angle = select(x < 0.0, PI - angle, angle);
+    angle.copysign(y)
+}
+
+/// `if condition { a } else { b }` without a branch.
+#[inline(always)]
+fn select(condition: bool, a: f64, b: f64) -> f64 {
+    let mask = (condition as u64).wrapping_neg();
+    f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask))
 }
 
 /// `R(k, θ)·p` by Rodrigues' formula (`k` unit).
-#[inline]
+#[inline(always)]
 pub fn rotate(k: &Vector3<f64>, theta: f64, p: &Vector3<f64>) -> Vector3<f64> {
     let (s, c) = theta.sin_cos();
     rotate_sc(k, s, c, p)
 }
 
 /// `R(k, θ)·p` given `sin θ` and `cos θ`.
-#[inline]
+#[inline(always)]
 pub fn rotate_sc(k: &Vector3<f64>, s: f64, c: f64, p: &Vector3<f64>) -> Vector3<f64> {
     let kp = k.dot(p);
     p * c + k.cross(p) * s + k * (kp * (1.0 - c))
@@ -273,7 +278,7 @@ pub fn wrap(theta: f64) -> f64 {
 /// Subproblem 1: `θ` with `R(k, θ)·p1 = p2`. When `p1` lies on the axis every angle works;
 /// `0` is returned, flagged singular. When no exact solution exists, the least-squares angle
 /// is returned.
-#[inline]
+#[inline(always)]
 pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
     let a = p1 - k * k.dot(p1);
     let b = p2 - k * k.dot(p2);
@@ -295,7 +300,7 @@ pub fn sp1(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>) -> Roots {
 
 /// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: two solutions, one (tangent, or the
 /// least-squares angle when `d` is just out of range: flagged singular) or none. A constant left side that equals `d` (every angle works) gives `0`, flagged.
-#[inline]
+#[inline(always)]
 pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Roots {
     // hᵀR(k,θ)p = A cos θ + B sin θ + C
     let kp = k.dot(p);
@@ -358,7 +363,7 @@ pub fn sp4(h: &Vector3<f64>, p: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Root
 }
 
 /// Subproblem 3: `θ` with `‖R(k, θ)·p1 − p2‖ = d`.
-#[inline]
+#[inline(always)]
 pub fn sp3(p1: &Vector3<f64>, p2: &Vector3<f64>, k: &Vector3<f64>, d: f64) -> Roots {
     // ‖Rp1‖² + ‖p2‖² − 2 p2ᵀRp1 = d²
     let rhs = 0.5 * (p1.norm_squared() + p2.norm_squared() - d * d);
@@ -400,7 +405,7 @@ impl Pairs {
 
 /// Subproblem 2: `(θ1, θ2)` with `R(k1, θ1)·p1 = R(k2, θ2)·p2` (see [`Pairs`]). The axes must not be parallel; when they are, or when `p1` or
 /// `p2` lies on its axis, a representative is returned flagged singular.
-#[inline]
+#[inline(always)]
 pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3<f64>) -> Pairs {
     // The common image x satisfies k1·x = k1·p1, k2·x = k2·p2, ‖x‖ = ‖p1‖ (= ‖p2‖).
     let c12 = k1.dot(k2);
@@ -456,7 +461,7 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
 }
 
 /// The prismatic case: `t` with `‖a + t·h‖ = d` for a unit `h` (a line meeting a sphere).
-#[inline]
+#[inline(always)]
 pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
     let b = a.dot(h);
     let disc = b * b - a.norm_squared() + d * d;

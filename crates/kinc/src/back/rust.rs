@@ -198,11 +198,11 @@ fn chain_items(
                 #rt::nalgebra::SMatrix::from_array_storage(#rt::nalgebra::ArrayStorage([#(#columns),*]))
             }
 
-            /// Tip poses of many configurations; writes `min(qs.len(), out.len())` results.
+            /// Tip poses of many configurations, four at a time with vectorised sines and
+            /// cosines; writes `min(qs.len(), out.len())` results (equal to `fk_matrix` within a
+            /// few ulp).
             pub fn fk_batch(qs: &[[f64; #n]], out: &mut [[[f64; 4]; 4]]) {
-                for (q, pose) in qs.iter().zip(out.iter_mut()) {
-                    *pose = Self::fk_matrix(q);
-                }
+                #rt::lanes::fk_batch(qs, out, Self::fk_matrix_sc);
             }
 
             #ik_inherent

@@ -1,0 +1,153 @@
+//! Sines and cosines of several angles at once, written so the compiler vectorises them, and
+//! the batch forward kinematics built on them.
+//!
+//! [`sin_cos`] reduces each angle by the nearest multiple of π/2 (Cody–Waite, π/2 split in
+//! two parts) and evaluates Taylor polynomials on `[-π/4, π/4]` (truncation below 1e-18),
+//! with the quadrant chosen by selects rather than branches: every lane runs the same
+//! arithmetic, which LLVM turns into SIMD. Results agree with the C library to a few ulp for
+//! `|x| < 1e5`.
+//!
+//! # Example
+//!
+//! ```
+//! let (s, c) = kinc_runtime::lanes::sin_cos(&[0.0, 1.0, -2.5, 40.0]);
+//! for (i, x) in [0.0f64, 1.0, -2.5, 40.0].iter().enumerate() {
+//!     assert!((s[i] - x.sin()).abs() < 1e-15 && (c[i] - x.cos()).abs() < 1e-15);
+//! }
+//! ```
+
+use core::f64::consts::{FRAC_2_PI, FRAC_PI_2};
+
+/// π/2 rounded to 33 significant bits, so `n · PIO2_HI` is exact for `|n| < 2^20`.
+const PIO2_HI: f64 = f64::from_bits(FRAC_PI_2.to_bits() & 0xffff_ffff_fff0_0000);
+/// The rest of π/2: `FRAC_PI_2 − PIO2_HI` (exact) plus the rounding error of `FRAC_PI_2`.
+const PIO2_LO: f64 = (FRAC_PI_2 - PIO2_HI) + 6.123_233_995_736_766e-17;
+/// Adding and subtracting 1.5·2⁵² rounds a double to the nearest integer (for |x| < 2⁵¹).
+const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+/// Lanes per batch step of [`fk_batch`].
+pub const LANES: usize = 4;
+
+/// `(sin x, cos x)` for every lane of `x`.
+#[inline]
+pub fn sin_cos<const L: usize>(x: &[f64; L]) -> ([f64; L], [f64; L]) {
+    let mut sin = [0.0; L];
+    let mut cos = [0.0; L];
+    for i in 0..L {
+        let (s, c) = sin_cos_one(x[i]);
+        sin[i] = s;
+        cos[i] = c;
+    }
+    (sin, cos)
+}
+
+#[inline(always)]
+fn sin_cos_one(x: f64) -> (f64, f64) {
+    // Nearest multiple n of π/2 and the remainder r ∈ [-π/4, π/4].
+    let n = (x * FRAC_2_PI + ROUNDER) - ROUNDER;
+    let r = (x - n * PIO2_HI) - n * PIO2_LO;
+    let r2 = r * r;
+    // Taylor series: sin to r¹⁷, cos to r¹⁸.
+    let s = r + r
+        * r2
+        * (-1.0 / 6.0
+            + r2 * (1.0 / 120.0
+                + r2 * (-1.0 / 5040.0
+                    + r2 * (1.0 / 362_880.0
+                        + r2 * (-1.0 / 39_916_800.0
+                            + r2 * (1.0 / 6_227_020_800.0
+                                + r2 * (-1.0 / 1_307_674_368_000.0
+                                    + r2 * (1.0 / 355_687_428_096_000.0))))))));
+    let c = 1.0
+        + r2 * (-0.5
+            + r2 * (1.0 / 24.0
+                + r2 * (-1.0 / 720.0
+                    + r2 * (1.0 / 40_320.0
+                        + r2 * (-1.0 / 3_628_800.0
+                            + r2 * (1.0 / 479_001_600.0
+                                + r2 * (-1.0 / 87_178_291_200.0
+                                    + r2 * (1.0 / 20_922_789_888_000.0
+                                        + r2 * (-1.0 / 6_402_373_705_728_000.0)))))))));
+    // Quadrant q = n mod 4: floor(n/4) = round((n − 1.5)/4) for integers n.
+    let quarter = ((n - 1.5) * 0.25 + ROUNDER) - ROUNDER;
+    let q = n - 4.0 * quarter;
+    let odd = q == 1.0 || q == 3.0;
+    let (sin, cos) = if odd { (c, s) } else { (s, c) };
+    let sin = if q >= 2.0 { -sin } else { sin };
+    let cos = if q == 1.0 || q == 2.0 { -cos } else { cos };
+    (sin, cos)
+}
+
+/// Tip poses of many configurations: joints' sines and cosines [`LANES`] configurations at a
+/// time with [`sin_cos`], then `fk_sincos` per configuration (no trigonometry left). Writes
+/// `min(qs.len(), out.len())` poses.
+pub fn fk_batch<const N: usize>(
+    qs: &[[f64; N]],
+    out: &mut [[[f64; 4]; 4]],
+    fk_sincos: impl Fn(&[f64; N], &[f64; N], &[f64; N]) -> [[f64; 4]; 4],
+) {
+    let n = qs.len().min(out.len());
+    let (qs, out) = (&qs[..n], &mut out[..n]);
+    let mut q_chunks = qs.chunks_exact(LANES);
+    let mut out_chunks = out.chunks_exact_mut(LANES);
+    for (q4, out4) in q_chunks.by_ref().zip(out_chunks.by_ref()) {
+        let mut sin = [[0.0; N]; LANES];
+        let mut cos = [[0.0; N]; LANES];
+        for j in 0..N {
+            let angles: [f64; LANES] = core::array::from_fn(|l| q4[l][j]);
+            let (s, c) = sin_cos(&angles);
+            for l in 0..LANES {
+                sin[l][j] = s[l];
+                cos[l][j] = c[l];
+            }
+        }
+        for l in 0..LANES {
+            out4[l] = fk_sincos(&q4[l], &sin[l], &cos[l]);
+        }
+    }
+    for (q, pose) in q_chunks.remainder().iter().zip(out_chunks.into_remainder()) {
+        let (s, c) = sin_cos(q);
+        *pose = fk_sincos(q, &s, &c);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn agrees_with_the_c_library() {
+        let mut worst: f64 = 0.0;
+        let mut x = -200.0;
+        while x < 200.0 {
+            let (s, c) = sin_cos(&[x]);
+            worst = worst
+                .max((s[0] - x.sin()).abs())
+                .max((c[0] - x.cos()).abs());
+            x += 0.000_913_7;
+        }
+        assert!(worst < 5e-16, "{worst:e}");
+        for k in -12..=12 {
+            let x = k as f64 * FRAC_PI_2;
+            let (s, c) = sin_cos(&[x]);
+            assert!(
+                (s[0] - x.sin()).abs() < 1e-15 && (c[0] - x.cos()).abs() < 1e-15,
+                "{k}"
+            );
+        }
+    }
+
+    #[test]
+    fn batch_covers_remainders() {
+        let qs: [[f64; 2]; 7] = core::array::from_fn(|i| [i as f64 * 0.3, -(i as f64)]);
+        let mut out = [[[0.0; 4]; 4]; 7];
+        fk_batch(&qs, &mut out, |_, s, c| {
+            let mut m = [[0.0; 4]; 4];
+            m[0] = [s[0], c[0], s[1], c[1]];
+            m
+        });
+        for (q, m) in qs.iter().zip(&out) {
+            assert!((m[0][0] - q[0].sin()).abs() < 1e-15 && (m[0][3] - q[1].cos()).abs() < 1e-15);
+        }
+    }
+}
