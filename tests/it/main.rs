@@ -1,4 +1,5 @@
 //! kinc's integration tests, compiled as one test binary.
+mod classes;
 mod corpus;
 mod generated;
 mod ik;

@@ -25,6 +25,7 @@ macro_rules! say_raw {
 
 mod analyze;
 mod args;
+mod check;
 mod ellipsoids;
 mod fk;
 mod generate;
@@ -76,6 +77,8 @@ enum Command {
     },
     /// Generate specialised Rust kinematics (FK, Jacobian, IK) for a robot's chains.
     Generate(generate::Args),
+    /// Check a robot numerically: generated expressions against the evaluator, IK round trips.
+    Check(check::Args),
     /// Forward kinematics of a chain at a configuration (numeric evaluator).
     Fk(fk::Args),
     /// Every inverse kinematics solution of a pose (closed form where one exists).
@@ -101,6 +104,7 @@ fn main() -> ExitCode {
         Command::Validate { files, format } => validate::run(&files, format),
         Command::Info { file, format } => info::run(&file, format),
         Command::Generate(a) => generate::run(&a),
+        Command::Check(a) => check::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Ik(a) => ik::run(&a),
         Command::Schema => emit(format_args!("{}", kinc::front::yaml::json_schema()), false),

@@ -1,0 +1,132 @@
+//! The IK class of every shipped robot's main chain, against the table in robots/README.md:
+//! a change in classification is a change in behaviour and must be deliberate.
+
+use kinc_tests::{robot_files, workspace_root};
+
+/// Robot file → the class of its main chain.
+const EXPECTED: &[(&str, &str)] = &[
+    ("cobra600.urdf", "scara"),
+    (
+        "gen3.yaml",
+        "free-joint/spherical-wrist/intersecting-shoulder",
+    ),
+    ("gp7.yaml", "spherical-wrist/parallel-elbow"),
+    ("gp8.yaml", "spherical-wrist/parallel-elbow"),
+    (
+        "iiwa14.yaml",
+        "free-joint/spherical-wrist/intersecting-shoulder",
+    ),
+    (
+        "iiwa7.yaml",
+        "free-joint/spherical-wrist/intersecting-shoulder",
+    ),
+    ("irb120.yaml", "spherical-wrist/parallel-elbow"),
+    ("irb2400.yaml", "spherical-wrist/parallel-elbow"),
+    ("irb4600.yaml", "spherical-wrist/parallel-elbow"),
+    ("irb6640.yaml", "spherical-wrist/parallel-elbow"),
+    ("kr16.yaml", "spherical-wrist/parallel-elbow"),
+    ("kr6r900_2.yaml", "spherical-wrist/parallel-elbow"),
+    ("kr6r900sixx.yaml", "spherical-wrist/parallel-elbow"),
+    ("lite6.yaml", "spherical-wrist/parallel-elbow"),
+    ("lrmate200id.yaml", "spherical-wrist/parallel-elbow"),
+    ("m10ia.yaml", "spherical-wrist/parallel-elbow"),
+    (
+        "panda.yaml",
+        "free-joint/spherical-shoulder/intersecting-shoulder",
+    ),
+    ("planar_1r.yaml", "planar-R"),
+    ("planar_2p.yaml", "planar-PP"),
+    ("planar_2r.yaml", "planar-RR"),
+    ("planar_3r.yaml", "planar-RRR"),
+    ("planar_pr.yaml", "planar-PR"),
+    ("puma560.yaml", "spherical-wrist/parallel-elbow"),
+    ("roger.yaml", "planar-RR"),
+    ("rx160.yaml", "spherical-wrist/parallel-elbow"),
+    ("stanford.yaml", "spherical-wrist/prismatic-reach"),
+    ("stereo_head.yaml", "planar-R"),
+    ("tx2_60.yaml", "spherical-wrist/parallel-elbow"),
+    ("tx90.yaml", "spherical-wrist/parallel-elbow"),
+    ("ur10.yaml", "three-parallel"),
+    ("ur10e.yaml", "three-parallel"),
+    ("ur16e.yaml", "three-parallel"),
+    ("ur3.yaml", "three-parallel"),
+    ("ur3e.yaml", "three-parallel"),
+    ("ur5.yaml", "three-parallel"),
+    ("ur5e.yaml", "three-parallel"),
+    ("xarm6.yaml", "numeric"),
+];
+
+/// Chains solved numerically on purpose, with the words their reason must contain.
+const NUMERIC: &[(&str, &str, &str)] = &[
+    (
+        "xarm6.yaml",
+        "link_base:link_eef",
+        "no three consecutive intersecting",
+    ),
+    ("roger.yaml", "world:left_eye", "redundant"),
+    ("roger.yaml", "world:right_eye", "redundant"),
+    ("roger.yaml", "world:left_forearm", "redundant"),
+    ("roger.yaml", "world:right_forearm", "redundant"),
+];
+
+#[test]
+fn every_robot_has_its_expected_ik_class() {
+    let files = robot_files();
+    assert_eq!(
+        files.len(),
+        EXPECTED.len(),
+        "a robot was added or removed: update EXPECTED and robots/README.md"
+    );
+    for path in files {
+        let name = path
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default();
+        let expected = EXPECTED
+            .iter()
+            .find(|(file, _)| *file == name)
+            .map(|(_, class)| *class);
+        let model = kinc::front::load(&path).model.expect("valid robot");
+        let chain = model.main_chain().expect("a main chain");
+        let analysis = kinc::ik::Analysis::of(&chain);
+        assert_eq!(Some(analysis.class_id().as_str()), expected, "{name}");
+        for chain in model.principal_chains() {
+            let analysis = kinc::ik::Analysis::of(&chain);
+            let label = chain.label();
+            match NUMERIC
+                .iter()
+                .find(|(file, c, _)| *file == name && *c == label)
+            {
+                Some((_, _, why)) => {
+                    assert!(
+                        analysis.plan.is_none(),
+                        "{name} {label} was expected to be numeric"
+                    );
+                    let reason = analysis.reason.unwrap_or_default();
+                    assert!(reason.contains(why), "{name} {label}: {reason}");
+                }
+                None => assert!(
+                    analysis.plan.is_some(),
+                    "{name} {label} lost its closed form: {:?}",
+                    analysis.reason
+                ),
+            }
+        }
+    }
+}
+
+#[test]
+fn the_robot_table_lists_every_class() {
+    let table = std::fs::read_to_string(workspace_root().join("robots/README.md"))
+        .expect("robots/README.md");
+    for (file, class) in EXPECTED {
+        let row = table
+            .lines()
+            .find(|l| l.starts_with(&format!("| `{file}`")))
+            .unwrap_or_default();
+        assert!(
+            row.contains(&format!("`{class}`")),
+            "robots/README.md: the row of {file} should name `{class}`"
+        );
+    }
+}
