@@ -361,3 +361,60 @@ fn solutions_container_never_overflows_silently() {
     let s: Solutions<6, { Ur5e::IK_CAPACITY }> = Ur5e::ik(&pose);
     assert!(!s.truncated() && !s.is_empty());
 }
+
+/// Small chains not in the library: a spatial 3R elbow arm and a planar RP arm.
+const SMALL_ARMS: &[(&str, &str)] = &[
+    (
+        "position/parallel-elbow",
+        r#"
+name: elbow_3r
+dh:
+  convention: standard
+  rows:
+    - {d: 0.3, alpha: pi/2, limits: {lower: -pi, upper: pi}}
+    - {a: 0.4, limits: {lower: -pi, upper: pi}}
+    - {a: 0.35, limits: {lower: -pi, upper: pi}}
+chain: {base: base_link, tip: flange}
+"#,
+    ),
+    (
+        "planar-RP",
+        r#"
+name: planar_rp
+links: [base, arm, slider]
+joints:
+  - {name: turn, type: continuous, parent: base, child: arm, axis: [0, 0, 1]}
+  - {name: reach, type: prismatic, parent: arm, child: slider, origin: {xyz: [0.2, 0.1, 0]}, axis: [1, 0, 0], limits: {lower: 0, upper: 1}}
+frames:
+  - {name: tip, link: slider, origin: {xyz: [0.1, 0, 0]}}
+chain: {base: base, tip: tip}
+"#,
+    ),
+];
+
+#[test]
+fn small_spatial_and_planar_arms_round_trip() {
+    for (class, text) in SMALL_ARMS {
+        let model = kinc::front::load_str("arm.yaml", text)
+            .model
+            .expect("valid");
+        let chain = model.main_chain().expect("chain");
+        let analysis = Analysis::of(&chain);
+        assert_eq!(analysis.class_id(), *class);
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(21);
+        for _ in 0..500 {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let solutions = solver.solve(&target, None);
+            assert!(
+                solutions.iter().any(|s| same(&chain, &s.q, &q, 1e-7)),
+                "{class}: {q:?}"
+            );
+            for s in &solutions {
+                let p = kinc::eval::fk(&chain, &s.q).translation;
+                assert!((p - target.translation).norm() < 1e-10, "{class}");
+            }
+        }
+    }
+}

@@ -5,6 +5,8 @@ mod generated;
 mod ik;
 mod ik_cases;
 mod robots;
+mod schema;
 mod seed;
 mod snapshots;
+mod subproblems;
 mod urdf_real;

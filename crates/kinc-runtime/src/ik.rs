@@ -428,7 +428,8 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         let mut q = *q;
         // A candidate far outside the limits cannot be refined into them: skip its checks.
         let mut limited = q;
-        if !within_limits_by(&mut limited, model, PREFILTER) {
+        let inside = within_limits(&mut limited, model);
+        if !inside && !within_limits_by(&mut q.clone(), model, PREFILTER) {
             continue;
         }
         let exact = model
@@ -443,7 +444,10 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {
             continue;
         }
-        if !within_limits(&mut q, model) {
+        // An exact candidate was already brought within the limits; a refined one moved.
+        if exact && inside {
+            q = limited;
+        } else if !within_limits(&mut q, model) {
             continue;
         }
         // A candidate flagged by its subproblems (a degenerate case, a double root, or a

@@ -16,6 +16,7 @@
 //! }
 //! ```
 
+use crate::subproblem::select;
 use core::f64::consts::{FRAC_2_PI, FRAC_PI_2};
 
 /// π/2 rounded to 33 significant bits, so `n · PIO2_HI` is exact for `|n| < 2^20`.
@@ -29,53 +30,65 @@ const ROUNDER: f64 = 6_755_399_441_055_744.0;
 pub const LANES: usize = 4;
 
 /// `(sin x, cos x)` for every lane of `x`.
+///
+/// Each step is one operation over all lanes (a short loop the compiler turns into SIMD
+/// instructions), rather than the whole computation per lane.
 #[inline]
 pub fn sin_cos<const L: usize>(x: &[f64; L]) -> ([f64; L], [f64; L]) {
+    // Nearest multiple n of π/2 and the remainder r ∈ [-π/4, π/4].
+    let n: [f64; L] = map(|i| (x[i] * FRAC_2_PI + ROUNDER) - ROUNDER);
+    let r: [f64; L] = map(|i| (x[i] - n[i] * PIO2_HI) - n[i] * PIO2_LO);
+    let r2: [f64; L] = map(|i| r[i] * r[i]);
+    // Taylor series: sin to r¹⁷, cos to r¹⁸, by Horner's rule over the lanes.
+    const SIN: [f64; 8] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+    ];
+    const COS: [f64; 9] = [
+        -0.5,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+        -1.0 / 6_402_373_705_728_000.0,
+    ];
+    let mut ps = [SIN[7]; L];
+    for coefficient in SIN[..7].iter().rev() {
+        ps = map(|i| ps[i] * r2[i] + coefficient);
+    }
+    let s: [f64; L] = map(|i| r[i] + r[i] * r2[i] * ps[i]);
+    let mut pc = [COS[8]; L];
+    for coefficient in COS[..8].iter().rev() {
+        pc = map(|i| pc[i] * r2[i] + coefficient);
+    }
+    let c: [f64; L] = map(|i| 1.0 + r2[i] * pc[i]);
+    // Quadrant q = n mod 4: floor(n/4) = round((n − 1.5)/4) for integers n.
+    let q: [f64; L] = map(|i| n[i] - 4.0 * (((n[i] - 1.5) * 0.25 + ROUNDER) - ROUNDER));
     let mut sin = [0.0; L];
     let mut cos = [0.0; L];
     for i in 0..L {
-        let (s, c) = sin_cos_one(x[i]);
-        sin[i] = s;
-        cos[i] = c;
+        // Branch-free quadrant selection.
+        let odd = q[i] == 1.0 || q[i] == 3.0;
+        let (sv, cv) = (select(odd, c[i], s[i]), select(odd, s[i], c[i]));
+        sin[i] = select(q[i] >= 2.0, -sv, sv);
+        cos[i] = select(q[i] == 1.0 || q[i] == 2.0, -cv, cv);
     }
     (sin, cos)
 }
 
+/// `[f(0), …, f(L − 1)]`: one operation over all lanes.
 #[inline(always)]
-fn sin_cos_one(x: f64) -> (f64, f64) {
-    // Nearest multiple n of π/2 and the remainder r ∈ [-π/4, π/4].
-    let n = (x * FRAC_2_PI + ROUNDER) - ROUNDER;
-    let r = (x - n * PIO2_HI) - n * PIO2_LO;
-    let r2 = r * r;
-    // Taylor series: sin to r¹⁷, cos to r¹⁸.
-    let s = r + r
-        * r2
-        * (-1.0 / 6.0
-            + r2 * (1.0 / 120.0
-                + r2 * (-1.0 / 5040.0
-                    + r2 * (1.0 / 362_880.0
-                        + r2 * (-1.0 / 39_916_800.0
-                            + r2 * (1.0 / 6_227_020_800.0
-                                + r2 * (-1.0 / 1_307_674_368_000.0
-                                    + r2 * (1.0 / 355_687_428_096_000.0))))))));
-    let c = 1.0
-        + r2 * (-0.5
-            + r2 * (1.0 / 24.0
-                + r2 * (-1.0 / 720.0
-                    + r2 * (1.0 / 40_320.0
-                        + r2 * (-1.0 / 3_628_800.0
-                            + r2 * (1.0 / 479_001_600.0
-                                + r2 * (-1.0 / 87_178_291_200.0
-                                    + r2 * (1.0 / 20_922_789_888_000.0
-                                        + r2 * (-1.0 / 6_402_373_705_728_000.0)))))))));
-    // Quadrant q = n mod 4: floor(n/4) = round((n − 1.5)/4) for integers n.
-    let quarter = ((n - 1.5) * 0.25 + ROUNDER) - ROUNDER;
-    let q = n - 4.0 * quarter;
-    let odd = q == 1.0 || q == 3.0;
-    let (sin, cos) = if odd { (c, s) } else { (s, c) };
-    let sin = if q >= 2.0 { -sin } else { sin };
-    let cos = if q == 1.0 || q == 2.0 { -cos } else { cos };
-    (sin, cos)
+fn map<const L: usize>(f: impl Fn(usize) -> f64) -> [f64; L] {
+    core::array::from_fn(f)
 }
 
 /// Tip poses of many configurations: joints' sines and cosines [`LANES`] configurations at a

@@ -233,7 +233,7 @@ pub fn atan2(y: f64, x: f64) -> f64 {
 
 /// `if condition { a } else { b }` without a branch.
 #[inline(always)]
-fn select(condition: bool, a: f64, b: f64) -> f64 {
+pub(crate) fn select(condition: bool, a: f64, b: f64) -> f64 {
     let mask = (condition as u64).wrapping_neg();
     f64::from_bits((a.to_bits() & mask) | (b.to_bits() & !mask))
 }

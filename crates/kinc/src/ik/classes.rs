@@ -44,6 +44,9 @@ pub enum Class {
     Planar(String),
     /// A SCARA arm: revolute, revolute, prismatic along the axes, revolute (RRPR).
     Scara,
+    /// A spatial three-joint arm placing its tip (position task), as the first three joints of
+    /// a spherical-wrist arm place the wrist centre.
+    Position(Position),
 }
 
 impl Class {
@@ -63,6 +66,7 @@ impl Class {
             Class::ThreeParallelReversed => "three-parallel/reversed".into(),
             Class::Planar(letters) => format!("planar-{letters}"),
             Class::Scara => "scara".into(),
+            Class::Position(p) => format!("position/{}", position(p)),
         }
     }
 }

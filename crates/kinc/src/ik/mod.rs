@@ -78,6 +78,18 @@ impl Analysis {
             return analysis;
         }
         match zero.len() {
+            3 => {
+                if let Some(analysis) = three(chain, &zero) {
+                    return analysis;
+                }
+                let mut analysis = Analysis::numeric(
+                    chain,
+                    None,
+                    "no two consecutive axes of this 3-DOF spatial chain are parallel or intersect: kinc knows no closed form for its position".into(),
+                );
+                analysis.relations = pair_relations(chain, &zero);
+                analysis
+            }
             6 => {
                 if let Some(analysis) = six(chain, &zero, None) {
                     return analysis;
@@ -380,6 +392,86 @@ fn scara(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
             normal.as_slice(),
             deviation
         )],
+        deviation,
+        free: None,
+        plan: Some(plan),
+        reason: None,
+    })
+}
+
+/// Three-joint spatial arms placing their tip: the position classes of the spherical-wrist
+/// arms, with the tip point in place of the wrist centre.
+fn three(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
+    let tolerance = DISTANCE_TOLERANCE * zero.reach();
+    let revolute = |j: usize| zero.lines[j].kind == MotionKind::Rotate;
+    let kinds_rrr = (0..3).all(revolute);
+    let options: [(Position, bool); 5] = [
+        (
+            Position::ParallelElbow,
+            kinds_rrr
+                && zero.all_parallel(&[1, 2], ANGLE_TOLERANCE).is_some()
+                && zero.parallel(0, 1) > 10.0 * ANGLE_TOLERANCE,
+        ),
+        (
+            Position::IntersectingShoulder,
+            kinds_rrr && zero.intersect(&[0, 1], tolerance).is_some(),
+        ),
+        (
+            Position::ParallelShoulder,
+            kinds_rrr
+                && zero.all_parallel(&[0, 1], ANGLE_TOLERANCE).is_some()
+                && zero.parallel(0, 2) > 10.0 * ANGLE_TOLERANCE,
+        ),
+        (
+            Position::IntersectingElbow,
+            kinds_rrr && zero.intersect(&[1, 2], tolerance).is_some(),
+        ),
+        (
+            Position::PrismaticReach,
+            revolute(0)
+                && revolute(1)
+                && !revolute(2)
+                && zero.intersect(&[0, 1], tolerance).is_some(),
+        ),
+    ];
+    let (position, _) = options.into_iter().find(|(_, fits)| *fits)?;
+    let mut ideal = zero.clone();
+    let (set, parallel): (&[usize], bool) = match position {
+        Position::ParallelElbow => (&[1, 2], true),
+        Position::ParallelShoulder => (&[0, 1], true),
+        Position::IntersectingElbow => (&[1, 2], false),
+        Position::IntersectingShoulder | Position::PrismaticReach => (&[0, 1], false),
+    };
+    let (deviation, relation) = if parallel {
+        let worst = ideal.all_parallel(set, f64::INFINITY).unwrap_or(0.0);
+        ideal.make_parallel(set);
+        (
+            worst,
+            format!(
+                "joints {} are parallel, within {worst:.1e} rad",
+                labels(chain, set)
+            ),
+        )
+    } else {
+        let (point, worst) = ideal.common_point(set);
+        ideal.make_intersect(set, point);
+        let at = format!("[{:.4}, {:.4}, {:.4}]", point.x, point.y, point.z);
+        (
+            worst,
+            format!(
+                "joints {} meet at {at}, within {worst:.1e} m",
+                labels(chain, set)
+            ),
+        )
+    };
+    let g = Geometry::new(&ideal, None);
+    let mut b = Builder::new(g.free_register + 1);
+    classes::wrist_position(&g, &mut b, position, g.tip_point(), plan::V::TargetPosition);
+    let plan = classes::plan(b, &g, &ideal, None, false);
+    Some(Analysis {
+        class: Some(Class::Position(position)),
+        task: Task::POSITION,
+        relations: vec![relation],
         deviation,
         free: None,
         plan: Some(plan),
