@@ -4,6 +4,7 @@ mod corpus;
 mod generated;
 mod ik;
 mod ik_cases;
+mod request;
 mod robots;
 mod schema;
 mod seed;

@@ -1,4 +1,5 @@
-//! `kinc ik FILE [--chain BASE:TIP] --pose x,y,z,qx,qy,qz,qw [--free JOINT=VALUE] [--format json]`
+//! `kinc ik FILE [--chain BASE:TIP] --pose x,y,z,qx,qy,qz,qw [--tool POSE] [--base POSE]
+//! [--limit JOINT=LO:HI]... [--seed q...] [--free [JOINT=]VALUE|nearest|sweep:STEP] [--format json]`
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
@@ -6,6 +7,7 @@ use crate::output::{self, FormatArg, Num, nums, text, text_nums};
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
+use kinc_runtime::ik::{FreeJoint, IkRequest, Solutions};
 use nalgebra::{Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
 use std::fmt;
@@ -18,8 +20,23 @@ pub struct Args {
     /// The tip pose: position (m) and unit quaternion `x,y,z,qx,qy,qz,qw` in the base frame.
     #[arg(long, allow_hyphen_values = true)]
     pose: String,
-    /// The value of the joint the caller gives (7-DOF arms), as `JOINT=VALUE`.
-    #[arg(long)]
+    /// The tool (TCP) frame in the tip frame, `x,y,z,qx,qy,qz,qw`: `--pose` is then the tool's.
+    #[arg(long, allow_hyphen_values = true)]
+    tool: Option<String>,
+    /// The chain's base frame in the world, `x,y,z,qx,qy,qz,qw`: `--pose` is then in the world.
+    #[arg(long, allow_hyphen_values = true)]
+    base: Option<String>,
+    /// Limits tighter than the robot's, as `JOINT=LO:HI` (repeatable).
+    #[arg(long, allow_hyphen_values = true)]
+    limit: Vec<String>,
+    /// A configuration the solutions should be near: nearest first, and at a singularity the
+    /// representative nearest it.
+    #[arg(long, allow_hyphen_values = true)]
+    seed: Option<String>,
+    /// The joint the caller gives (7-DOF arms): `JOINT=VALUE`, `JOINT=nearest` (the value whose
+    /// solutions come nearest `--seed`) or `JOINT=sweep:STEP` (every value across its limits);
+    /// `JOINT=` may be left out for the chain's own free joint.
+    #[arg(long, allow_hyphen_values = true)]
     free: Option<String>,
     #[command(flatten)]
     format: FormatArg,
@@ -36,6 +53,8 @@ struct IkReport {
     joints: Vec<String>,
     method: &'static str,
     solutions: Vec<SolutionReport>,
+    /// Whether more solutions than could be reported were found.
+    truncated: bool,
 }
 
 /// The joint the caller gave (7-DOF arms).
@@ -56,11 +75,24 @@ struct SolutionReport {
 /// Prints every IK solution of the pose.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let (_, chain) = a.chain.load()?;
-    let target = pose(&a.pose)?;
+    let target = pose("--pose", &a.pose)?;
     let (compiled, free) = compiled(chain, a.free.as_deref())?;
-    let solutions = compiled.solver().solve(&target, free);
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
-    let matrix = target.to_matrix();
+    let request = Request::parse(a, chain, free)?;
+    let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
+    let solver = compiled.solver();
+    let (solutions, truncated) = match &request {
+        Request::Plain { free: value } => (
+            solver
+                .solve(&target, *value)
+                .into_iter()
+                .map(|s| (s.q, s.singular))
+                .collect(),
+            false,
+        ),
+        Request::Full(full) => full.solve(&solver, chain.dof(), &target)?,
+    };
+    let matrix = tip_target.to_matrix();
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
     let report = IkReport {
         chain: chain.label(),
@@ -68,25 +100,185 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         dof: chain.dof(),
         free: analysis.free.map(|f| Free {
             joint: names[f].clone(),
-            value: free,
+            value: match &request {
+                Request::Plain { free } => *free,
+                Request::Full(full) => match full.free {
+                    FreeJoint::Value(v) => Some(v),
+                    _ => None,
+                },
+            },
         }),
         joints: names,
         method: analysis.method(),
+        truncated,
         solutions: solutions
             .iter()
-            .map(|s| {
-                let fk = kinc::eval::fk(chain, &s.q).to_matrix();
+            .map(|(q, singular)| {
+                let fk = kinc::eval::fk(chain, q).to_matrix();
                 let (position_error, rotation_error) = analysis.task.residual(&matrix, &fk);
                 SolutionReport {
                     position_error,
-                    q: nums(s.q.iter().copied()),
+                    q: nums(q.iter().copied()),
                     rotation_error,
-                    singular: s.singular,
+                    singular: *singular,
                 }
             })
             .collect(),
     };
     output::print(&report, a.format.format)
+}
+
+/// What `kinc ik` was asked beyond the pose.
+enum Request {
+    /// Nothing: the solver as generated code runs it, with the free joint at this value.
+    Plain { free: Option<f64> },
+    /// Tool, base, limits, seed or a free-joint policy.
+    Full(FullRequest),
+}
+
+/// A request of any number of joints, turned into a [`IkRequest`] once the number is known.
+struct FullRequest {
+    tool: Option<nalgebra::Isometry3<f64>>,
+    base: Option<nalgebra::Isometry3<f64>>,
+    limits: Vec<(usize, f64, f64)>,
+    seed: Option<Vec<f64>>,
+    free: FreeJoint,
+}
+
+/// Solutions with their singular flags, and whether more were found than kept.
+type Found = (Vec<(Vec<f64>, bool)>, bool);
+
+/// The most solutions one request reports (a sweep of a 7-DOF arm's free joint at 0.01 rad
+/// gives about 5000).
+const MAX_SOLUTIONS: usize = 8192;
+
+impl Request {
+    fn parse(a: &Args, chain: &Chain, free: FreeSpec) -> Result<Request, Failure> {
+        let plain = a.tool.is_none() && a.base.is_none() && a.limit.is_empty() && a.seed.is_none();
+        let free = match free {
+            FreeSpec::Value(v) if plain => return Ok(Request::Plain { free: v }),
+            FreeSpec::Value(v) => FreeJoint::Value(v.unwrap_or(0.0)),
+            FreeSpec::Policy(p) => p,
+        };
+        let frame = |flag: &str, text: &Option<String>| -> Result<_, Failure> {
+            text.as_deref()
+                .map(|t| pose(flag, t).map(|f| f.to_isometry()))
+                .transpose()
+        };
+        let limits = a
+            .limit
+            .iter()
+            .map(|spec| limit(chain, spec))
+            .collect::<Result<Vec<_>, _>>()?;
+        let seed = a
+            .seed
+            .as_deref()
+            .map(|text| {
+                args::configuration(chain, text)
+                    .map_err(|_| Failure::Usage(format!("--seed needs {} values", chain.dof())))
+            })
+            .transpose()?;
+        Ok(Request::Full(FullRequest {
+            tool: frame("--tool", &a.tool)?,
+            base: frame("--base", &a.base)?,
+            limits,
+            seed,
+            free,
+        }))
+    }
+
+    /// The tip pose that puts the tool at `pose`.
+    fn tip_target(&self, pose: &nalgebra::Isometry3<f64>) -> nalgebra::Isometry3<f64> {
+        match self {
+            Request::Plain { .. } => *pose,
+            Request::Full(full) => IkRequest::<0> {
+                tool: full.tool,
+                base: full.base,
+                ..IkRequest::new()
+            }
+            .tip_target(pose),
+        }
+    }
+}
+
+impl FullRequest {
+    fn request<const N: usize>(&self) -> IkRequest<N> {
+        let mut request = IkRequest::new().free(self.free);
+        request.tool = self.tool;
+        request.base = self.base;
+        for &(joint, lo, hi) in &self.limits {
+            request = request.limit(joint, lo, hi);
+        }
+        if let Some(seed) = &self.seed {
+            request = request.seed(std::array::from_fn(|i| seed[i]));
+        }
+        request
+    }
+
+    /// The solutions (and whether they were cut at [`MAX_SOLUTIONS`]).
+    fn solve(
+        &self,
+        solver: &kinc::ik::Solver<'_>,
+        dof: usize,
+        target: &Frame,
+    ) -> Result<Found, Failure> {
+        macro_rules! dispatch {
+            ($($n:literal),*) => {
+                match dof {
+                    $($n => Ok(self.solve_n::<$n>(solver, target)),)*
+                    _ => Err(Failure::Usage(format!(
+                        "--tool, --base, --limit, --seed and free-joint policies take chains of 1 to 12 joints; this one has {dof}"
+                    ))),
+                }
+            };
+        }
+        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+    }
+
+    fn solve_n<const N: usize>(&self, solver: &kinc::ik::Solver<'_>, target: &Frame) -> Found {
+        let Some(chain) = kinc::ik::Interpreted::<N>::new(solver) else {
+            return (Vec::new(), false);
+        };
+        let mut out = Box::new(Solutions::<N, MAX_SOLUTIONS>::new());
+        self.request::<N>()
+            .solve_on(&chain, &target.to_isometry(), &mut out);
+        let solutions = out.iter().map(|(q, s)| (q.to_vec(), s)).collect();
+        (solutions, out.truncated())
+    }
+}
+
+/// `JOINT=LO:HI` as (joint index, lower, upper).
+fn limit(chain: &Chain, spec: &str) -> Result<(usize, f64, f64), Failure> {
+    let usage = || Failure::Usage(format!("--limit expects JOINT=LO:HI, got `{spec}`"));
+    let (name, range) = spec.split_once('=').ok_or_else(usage)?;
+    let (lo, hi) = range.split_once(':').ok_or_else(usage)?;
+    let value = |t: &str| {
+        args::expression(t.trim()).map_err(|e| Failure::Usage(format!("--limit {spec}: {e}")))
+    };
+    let (lo, hi) = (value(lo)?, value(hi)?);
+    if lo.is_nan() || hi.is_nan() || lo > hi {
+        return Err(Failure::Usage(format!(
+            "--limit {spec}: the lower limit is above the upper"
+        )));
+    }
+    Ok((joint_index(chain, "--limit", name)?, lo, hi))
+}
+
+/// The index of the chain variable `name`.
+fn joint_index(chain: &Chain, flag: &str, name: &str) -> Result<usize, Failure> {
+    chain
+        .variables
+        .iter()
+        .position(|v| v.name == name.trim())
+        .ok_or_else(|| {
+            let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
+            Failure::Usage(format!(
+                "{flag}: chain {} has no joint `{}` (joints: {})",
+                chain.label(),
+                name.trim(),
+                names.join(", ")
+            ))
+        })
 }
 
 impl fmt::Display for IkReport {
@@ -105,6 +297,12 @@ impl fmt::Display for IkReport {
         }) = &self.free
         {
             writeln!(f, "free    {joint} = {}", text(*value))?;
+        }
+        if self.truncated {
+            writeln!(
+                f,
+                "(more solutions than the {MAX_SOLUTIONS} shown: use a larger sweep step)"
+            )?;
         }
         if self.solutions.is_empty() {
             writeln!(
@@ -128,17 +326,17 @@ impl fmt::Display for IkReport {
 }
 
 /// `x,y,z,qx,qy,qz,qw` as a frame.
-fn pose(text: &str) -> Result<Frame, Failure> {
-    let v = args::values(text).map_err(|e| Failure::Usage(format!("--pose: {e}")))?;
+fn pose(flag: &str, text: &str) -> Result<Frame, Failure> {
+    let v = args::values(text).map_err(|e| Failure::Usage(format!("{flag}: {e}")))?;
     let [x, y, z, qx, qy, qz, qw] = v[..] else {
         return Err(Failure::Usage(format!(
-            "--pose needs 7 values x,y,z,qx,qy,qz,qw; got {}",
+            "{flag} needs 7 values x,y,z,qx,qy,qz,qw; got {}",
             v.len()
         )));
     };
     let q = Quaternion::new(qw, qx, qy, qz);
     if q.norm() < 1e-9 {
-        return Err(Failure::Usage("--pose: the quaternion is zero".into()));
+        return Err(Failure::Usage(format!("{flag}: the quaternion is zero")));
     }
     let iso = nalgebra::Isometry3::from_parts(
         Translation3::new(x, y, z),
@@ -147,30 +345,54 @@ fn pose(text: &str) -> Result<Frame, Failure> {
     Ok(Frame::from_isometry(&iso))
 }
 
-/// The chain with its analysis, with the `--free JOINT=VALUE` joint given when asked.
-fn compiled(chain: Chain, free: Option<&str>) -> Result<(CompiledChain, Option<f64>), Failure> {
+/// What `--free` asked: a value (or none: the free joint at its zero configuration value), or
+/// a policy.
+enum FreeSpec {
+    Value(Option<f64>),
+    Policy(FreeJoint),
+}
+
+/// `VALUE`, `nearest` or `sweep:STEP`.
+fn free_policy(text: &str) -> Result<FreeSpec, Failure> {
+    let text = text.trim();
+    if text == "nearest" {
+        return Ok(FreeSpec::Policy(FreeJoint::Nearest));
+    }
+    if let Some(step) = text.strip_prefix("sweep:") {
+        let step =
+            args::expression(step.trim()).map_err(|e| Failure::Usage(format!("--free: {e}")))?;
+        if !(step > 0.0 && step.is_finite()) {
+            return Err(Failure::Usage(format!(
+                "--free sweep:STEP needs a positive step, got {step}"
+            )));
+        }
+        return Ok(FreeSpec::Policy(FreeJoint::Sweep(step)));
+    }
+    let value = args::expression(text).map_err(|e| Failure::Usage(format!("--free: {e}")))?;
+    Ok(FreeSpec::Value(Some(value)))
+}
+
+/// The chain with its analysis, with the `--free` joint given when asked.
+fn compiled(chain: Chain, free: Option<&str>) -> Result<(CompiledChain, FreeSpec), Failure> {
     let Some(spec) = free else {
         let compiled = CompiledChain::new(chain);
         // Without --free, a free joint sits at 0 (or its nearest limit).
         let value = (compiled.analysis.free).map(|f| args::zero_configuration(&compiled.chain)[f]);
-        return Ok((compiled, value));
+        return Ok((compiled, FreeSpec::Value(value)));
     };
-    let Some((name, value)) = spec.split_once('=') else {
-        return Err(Failure::Usage(format!(
-            "--free expects JOINT=VALUE, got `{spec}`"
-        )));
+    let Some((name, policy)) = spec.split_once('=') else {
+        // No joint named: the chain's own free joint.
+        let compiled = CompiledChain::new(chain);
+        if compiled.analysis.free.is_none() {
+            return Err(Failure::Usage(format!(
+                "--free: chain {} has no free joint; name one as JOINT=VALUE",
+                compiled.chain.label()
+            )));
+        }
+        return Ok((compiled, free_policy(spec)?));
     };
-    let value =
-        args::expression(value.trim()).map_err(|e| Failure::Usage(format!("--free: {e}")))?;
-    let Some(index) = chain.variables.iter().position(|v| v.name == name.trim()) else {
-        let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
-        return Err(Failure::Usage(format!(
-            "--free: chain {} has no joint `{}` (joints: {})",
-            chain.label(),
-            name.trim(),
-            names.join(", ")
-        )));
-    };
+    let policy = free_policy(policy)?;
+    let index = joint_index(&chain, "--free", name)?;
     let label = chain.label();
     let compiled = CompiledChain::with_free(chain, index).ok_or_else(|| {
         Failure::Usage(format!(
@@ -178,5 +400,5 @@ fn compiled(chain: Chain, free: Option<&str>) -> Result<(CompiledChain, Option<f
             name.trim()
         ))
     })?;
-    Ok((compiled, Some(value)))
+    Ok((compiled, policy))
 }

@@ -388,6 +388,162 @@ fn ik_recovers_fk_poses() {
     }
 }
 
+/// The product of two 4×4 row-major matrices.
+fn multiply(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut m = [[0.0; 4]; 4];
+    for (i, row) in m.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            *x = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    m
+}
+
+#[test]
+fn ik_requests_tool_base_limits_seed_and_free_policies() {
+    // A seed at the UR5e wrist singularity (q5 = 0) comes back itself, not the q6 = 0
+    // representative.
+    let q = [0.3, -1.2, 1.4, 0.3, 0.0, 0.5];
+    let (pose, _) = fk("robots/ur5e.yaml", &q);
+    let (argument, _) = pose_argument(&pose);
+    let seeded = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--pose",
+        &argument,
+        "--seed",
+        &list(&q),
+        "--format",
+        "json",
+    ])
+    .json("kinc ik --seed");
+    let first = numbers(&seeded["solutions"][0]["q"]);
+    assert!(same_angles(&first, &q, 1e-8), "{first:?}");
+    assert_eq!(seeded["solutions"][0]["singular"], true);
+
+    // Tool and base: the pose given is the tool's, in the world.
+    let tool = [
+        [0.0, -1.0, 0.0, 0.01],
+        [1.0, 0.0, 0.0, 0.02],
+        [0.0, 0.0, 1.0, 0.15],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let base = [
+        [1.0, 0.0, 0.0, 0.5],
+        [0.0, 1.0, 0.0, -0.2],
+        [0.0, 0.0, 1.0, 0.8],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let q = [0.4, -1.1, 1.3, -0.7, 1.1, 0.5];
+    let (tip, _) = fk("robots/ur5e.yaml", &q);
+    let world = multiply(&multiply(&base, &tip), &tool);
+    let (world_argument, _) = pose_argument(&world);
+    let (tool_argument, _) = pose_argument(&tool);
+    let (base_argument, _) = pose_argument(&base);
+    let r = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--pose",
+        &world_argument,
+        "--tool",
+        &tool_argument,
+        "--base",
+        &base_argument,
+        "--format",
+        "json",
+    ])
+    .json("kinc ik --tool --base");
+    let solutions = r["solutions"].as_array().expect("solutions");
+    assert!(
+        solutions
+            .iter()
+            .any(|s| same_angles(&numbers(&s["q"]), &q, 1e-7)),
+        "{r}"
+    );
+    for s in solutions {
+        let (tip, _) = fk("robots/ur5e.yaml", &numbers(&s["q"]));
+        let reached = multiply(&multiply(&base, &tip), &tool);
+        assert!(max_difference(&reached, &world) < 1e-9, "{s}");
+        assert!(s["position_error"].as_f64().expect("error") < 1e-9, "{s}");
+    }
+
+    // Limits: only the solutions with the elbow in the range remain.
+    let (pose, _) = fk("robots/ur5e.yaml", &q);
+    let (argument, _) = pose_argument(&pose);
+    let limited = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--pose",
+        &argument,
+        "--limit",
+        "elbow_joint=1.2:1.4",
+        "--format",
+        "json",
+    ])
+    .json("kinc ik --limit");
+    let limited = limited["solutions"].as_array().expect("solutions");
+    assert!(!limited.is_empty());
+    for s in limited {
+        let e = numbers(&s["q"])[2];
+        assert!((1.2..=1.4).contains(&e), "{s}");
+    }
+
+    // A sweep of the Panda's free joint gives solutions across its range.
+    let q = [0.2, -0.4, 0.3, -1.8, 0.4, 1.6, 0.3];
+    let (pose, _) = fk("robots/panda.yaml", &q);
+    let (argument, _) = pose_argument(&pose);
+    let swept = kinc(&[
+        "ik",
+        "robots/panda.yaml",
+        "--pose",
+        &argument,
+        "--free",
+        "panda_joint7=sweep:0.25",
+        "--format",
+        "json",
+    ])
+    .json("kinc ik --free sweep");
+    let values: Vec<f64> = swept["solutions"]
+        .as_array()
+        .expect("solutions")
+        .iter()
+        .map(|s| numbers(&s["q"])[6])
+        .collect();
+    let spread = values.iter().cloned().fold(f64::MIN, f64::max)
+        - values.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(spread > 1.0, "{values:?}");
+    // Nearest, with the source as the seed: the source first.
+    let nearest = kinc(&[
+        "ik",
+        "robots/panda.yaml",
+        "--pose",
+        &argument,
+        "--free",
+        "panda_joint7=nearest",
+        "--seed",
+        &list(&q),
+        "--format",
+        "json",
+    ])
+    .json("kinc ik --free nearest");
+    assert!(
+        same_angles(&numbers(&nearest["solutions"][0]["q"]), &q, 1e-7),
+        "{nearest}"
+    );
+
+    // Bad requests are usage errors.
+    for bad in [
+        vec!["--limit", "elbow_joint=2:1"],
+        vec!["--limit", "nope=0:1"],
+        vec!["--seed", "1,2"],
+        vec!["--tool", "0,0,0,0,0,0,0"],
+    ] {
+        let mut args = vec!["ik", "robots/ur5e.yaml", "--pose", &argument];
+        args.extend(bad.iter().copied());
+        kinc(&args).expect_code(2, &format!("{bad:?}"));
+    }
+}
+
 #[test]
 fn generate_is_deterministic() {
     let first = kinc(&["generate", "robots/planar_2r.yaml"]).expect_code(0, "generate");

@@ -119,11 +119,41 @@ pub trait InverseKinematics<const N: usize>: Kinematics<N> {
     const IK_CLASS: &'static str;
     /// The index of the joint the caller gives, if any.
     const FREE_JOINT: Option<usize>;
+    /// Which joints are angles (with `θ + 2πk` variants).
+    const REVOLUTE: [bool; N];
+    /// The pose components IK constrains.
+    const TASK: ik::Task;
     /// The solution container.
-    type Solutions: AsRef<[[f64; N]]>;
+    type Solutions: ik::SolutionSet<N>;
 
     /// Every distinct solution for the tip pose `pose`, within the joint limits.
     fn ik_with(pose: &Isometry3<f64>, free: f64) -> Self::Solutions;
+
+    /// [`InverseKinematics::ik_with`] for many poses: writes the solutions of
+    /// `min(poses.len(), out.len())` poses.
+    fn ik_batch(poses: &[Isometry3<f64>], free: f64, out: &mut [Self::Solutions]) {
+        for (pose, solutions) in poses.iter().zip(out.iter_mut()) {
+            *solutions = Self::ik_with(pose, free);
+        }
+    }
+
+    /// Joint velocities for the tip twist `twist` (`[v; ω]` in the base frame) at `q`, by
+    /// damped least squares over the IK task, plus the null-space projection of
+    /// `null_velocity` (see [`ik::nullspace::velocity_ik`]).
+    fn velocity_ik(
+        q: &[f64; N],
+        twist: &[f64; 6],
+        damping: f64,
+        null_velocity: Option<&[f64; N]>,
+    ) -> Option<[f64; N]> {
+        ik::nullspace::velocity_ik(
+            &Self::jacobian(q),
+            &Self::TASK,
+            twist,
+            damping,
+            null_velocity,
+        )
+    }
 
     /// The closed form's raw candidates for a target matrix, before checks and limits (none
     /// for numeric chains).

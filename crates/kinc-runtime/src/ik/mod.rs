@@ -5,7 +5,10 @@
 //! Each distinct solution is returned once, every revolute joint at the `θ + 2πk` nearest
 //! `θ ∈ (-π, π]` that its limits allow; [`Variants`] enumerates all the other `θ + 2πk`
 //! combinations that fit (a UR arm with ±2π limits has up to 2⁶ per solution), and
-//! [`nearest_variant`] picks the one nearest a seed. How solutions are found (candidates
+//! [`nearest_variant`] picks the one nearest a seed. [`IkRequest`] adds what callers ask at
+//! run time (tool and base frames, tighter limits, a seed, a free-joint policy, paths with
+//! [`IkRequest::follow`]); [`nullspace`] has the task Jacobian's conditioning, self-motion
+//! and velocity IK. How solutions are found (candidates
 //! checked on the exact model, refined, brought within the limits) is generated code's
 //! business, in the hidden `__private` module.
 //!
@@ -23,13 +26,18 @@
 
 pub(crate) mod finish;
 pub(crate) mod limits;
+pub mod nullspace;
 pub(crate) mod numeric;
+mod path;
 pub(crate) mod refine;
+mod request;
 pub(crate) mod solutions;
 pub(crate) mod task;
 #[cfg(test)]
 mod tests;
 
 pub use limits::{Variants, nearest_variant};
-pub use solutions::{Sink, Solutions};
+pub use path::{PathEvent, PathOptions};
+pub use request::{FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP};
+pub use solutions::{Sink, SolutionSet, Solutions};
 pub use task::Task;

@@ -179,6 +179,19 @@ impl<const N: usize, const CAP: usize> AsRef<[[f64; N]]> for Solutions<N, CAP> {
     }
 }
 
+/// A set of IK solutions with their singular flags: what
+/// [`InverseKinematics::ik_with`](crate::InverseKinematics::ik_with) returns.
+pub trait SolutionSet<const N: usize>: AsRef<[[f64; N]]> {
+    /// Whether solution `i` is a singular representative.
+    fn is_singular(&self, i: usize) -> bool;
+}
+
+impl<const N: usize, const CAP: usize> SolutionSet<N> for Solutions<N, CAP> {
+    fn is_singular(&self, i: usize) -> bool {
+        Solutions::is_singular(self, i)
+    }
+}
+
 fn distance<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum::<f64>()
 }

@@ -125,6 +125,72 @@ impl<'a> Solver<'a> {
     }
 }
 
+/// The interpreter's solver for a chain of `N` joint variables as a
+/// [`kinc_runtime::ik::IkChain`], so that run-time requests (tool and base frames, limits,
+/// seeds, free-joint policies, paths) are answered by the same code as for generated chains.
+///
+/// ```
+/// # let model = kinc::front::load("../../robots/ur5e.yaml").model.unwrap();
+/// let chain = model.main_chain().unwrap();
+/// let analysis = kinc::ik::Analysis::of(&chain);
+/// let solver = kinc::ik::Solver::new(&chain, &analysis);
+/// let interpreted = kinc::ik::Interpreted::<6>::new(&solver).expect("6 joints");
+/// let pose = kinc::eval::fk(&chain, &[0.1, -1.0, 1.2, 0.3, 0.0, 0.5]).to_isometry();
+/// let seed = [0.1, -1.0, 1.2, 0.3, 0.0, 0.5];
+/// let mut out = kinc_runtime::ik::Solutions::<6, 16>::new();
+/// kinc_runtime::ik::IkRequest::new().seed(seed).solve_on(&interpreted, &pose, &mut out);
+/// assert!((out.as_slice()[0][5] - 0.5).abs() < 1e-8);
+/// ```
+pub struct Interpreted<'s, 'a, const N: usize> {
+    solver: &'s Solver<'a>,
+}
+
+impl<'s, 'a, const N: usize> Interpreted<'s, 'a, N> {
+    /// The solver as a chain of `N` joint variables; `None` if the chain has another number.
+    pub fn new(solver: &'s Solver<'a>) -> Option<Self> {
+        (solver.chain.dof() == N).then_some(Interpreted { solver })
+    }
+}
+
+impl<const N: usize> kinc_runtime::ik::IkChain<N> for Interpreted<'_, '_, N> {
+    fn lower(&self) -> [f64; N] {
+        std::array::from_fn(|i| self.solver.lower[i])
+    }
+    fn upper(&self) -> [f64; N] {
+        std::array::from_fn(|i| self.solver.upper[i])
+    }
+    fn revolute(&self) -> [bool; N] {
+        std::array::from_fn(|i| self.solver.revolute[i])
+    }
+    fn task(&self) -> kinc_runtime::ik::Task {
+        self.solver.analysis.task
+    }
+    fn free_joint(&self) -> Option<usize> {
+        self.solver.analysis.free
+    }
+    fn fk_matrix(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        crate::eval::fk(self.solver.chain, q).to_matrix()
+    }
+    fn jacobian(&self, q: &[f64; N]) -> nalgebra::SMatrix<f64, 6, N> {
+        let j = crate::eval::jacobian(self.solver.chain, q);
+        nalgebra::SMatrix::<f64, 6, N>::from_fn(|r, c| j[(r, c)])
+    }
+    fn solutions(
+        &self,
+        target: &[[f64; 4]; 4],
+        free: f64,
+        out: &mut dyn kinc_runtime::ik::Sink<N>,
+    ) {
+        let pose = kinc_runtime::isometry_from_matrix(target);
+        for s in self
+            .solver
+            .solve_n::<N>(&Frame::from_isometry(&pose), Some(free))
+        {
+            out.push(std::array::from_fn(|i| s.q[i]), s.singular);
+        }
+    }
+}
+
 struct Collect<const N: usize>(Vec<([f64; N], bool)>);
 
 impl<const N: usize> kinc_runtime::ik::Sink<N> for Collect<N> {

@@ -207,6 +207,8 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         impl #rt::InverseKinematics<#n> for #name {
             const IK_CLASS: &'static str = Self::IK_CLASS;
             const FREE_JOINT: Option<usize> = Self::FREE_JOINT;
+            const REVOLUTE: [bool; #n] = Self::REVOLUTE;
+            const TASK: #rt::ik::Task = Self::TASK;
             type Solutions = #rt::ik::Solutions<#n, #capacity>;
 
             fn ik_with(pose: &#rt::nalgebra::Isometry3<f64>, free: f64) -> Self::Solutions {

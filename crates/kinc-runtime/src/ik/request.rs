@@ -1,0 +1,419 @@
+//! IK as a caller asks for it at run time: a tool and a base frame, joint limits tighter than
+//! the robot's, a seed, and a policy for the free joint of a 7-DOF arm, over any generated
+//! chain ([`InverseKinematics`]).
+//!
+//! The defaults ask nothing more than the generated `ik` does. With a seed, the solutions
+//! come nearest first, each revolute joint at the `θ + 2πk` nearest the seed, and at a
+//! singularity (where a joint pair is degenerate, as a UR wrist at q5 = 0) the representative
+//! is slid along the self-motion to the seed's split. Without a seed, a singular
+//! representative outside the request's limits is slid within them.
+//!
+//! ```
+//! # use kinc_runtime::{InverseKinematics, Kinematics, ik::{IkRequest, FreeJoint}};
+//! # use nalgebra::Isometry3;
+//! fn solve<R: InverseKinematics<7>>(pose: &Isometry3<f64>, seed: &[f64; 7]) -> usize {
+//!     let request = IkRequest::new()
+//!         .tool(Isometry3::translation(0.0, 0.0, 0.1))
+//!         .limit(0, -1.0, 1.0)
+//!         .seed(*seed)
+//!         .free(FreeJoint::Nearest);
+//!     request.solve::<R, 16>(pose).len()
+//! }
+//! ```
+
+use super::limits::nearest_variant;
+use super::nullspace::{self, is_singular, task_jacobian};
+use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
+use super::solutions::{Sink, SolutionSet, Solutions};
+use super::task::Task;
+use crate::__private::tolerance::{ACCEPT, DUPLICATE};
+use crate::{InverseKinematics, isometry_from_matrix, matrix_from_isometry};
+use core::f64::consts::PI;
+use core::marker::PhantomData;
+use nalgebra::{Isometry3, SMatrix};
+
+/// The most free-joint values one sweep solves for.
+pub const MAX_SWEEP: usize = 100_000;
+
+/// A chain that requests are solved on: generated code (through [`Generated`]) or kinc's
+/// interpreter, which implements it too so that the command line answers requests alike.
+pub trait IkChain<const N: usize> {
+    /// Lower position limits.
+    fn lower(&self) -> [f64; N];
+    /// Upper position limits.
+    fn upper(&self) -> [f64; N];
+    /// Which joints are angles.
+    fn revolute(&self) -> [bool; N];
+    /// The pose components IK constrains.
+    fn task(&self) -> Task;
+    /// The joint the caller gives, if any.
+    fn free_joint(&self) -> Option<usize>;
+    /// The tip pose.
+    fn fk_matrix(&self, q: &[f64; N]) -> [[f64; 4]; 4];
+    /// The geometric Jacobian.
+    fn jacobian(&self, q: &[f64; N]) -> SMatrix<f64, 6, N>;
+    /// Every solution for a tip target with the free joint at `free`, within the limits.
+    fn solutions(&self, target: &[[f64; 4]; 4], free: f64, out: &mut dyn Sink<N>);
+}
+
+/// A generated chain type as an [`IkChain`].
+pub struct Generated<R>(PhantomData<R>);
+
+impl<R> Generated<R> {
+    /// The chain `R`.
+    pub const fn new() -> Self {
+        Generated(PhantomData)
+    }
+}
+
+impl<R> Default for Generated<R> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<R: InverseKinematics<N>, const N: usize> IkChain<N> for Generated<R> {
+    fn lower(&self) -> [f64; N] {
+        R::LOWER
+    }
+    fn upper(&self) -> [f64; N] {
+        R::UPPER
+    }
+    fn revolute(&self) -> [bool; N] {
+        R::REVOLUTE
+    }
+    fn task(&self) -> Task {
+        R::TASK
+    }
+    fn free_joint(&self) -> Option<usize> {
+        R::FREE_JOINT
+    }
+    fn fk_matrix(&self, q: &[f64; N]) -> [[f64; 4]; 4] {
+        R::fk_matrix(q)
+    }
+    fn jacobian(&self, q: &[f64; N]) -> SMatrix<f64, 6, N> {
+        R::jacobian(q)
+    }
+    fn solutions(&self, target: &[[f64; 4]; 4], free: f64, out: &mut dyn Sink<N>) {
+        let solutions = R::ik_with(&isometry_from_matrix(target), free);
+        for (i, q) in solutions.as_ref().iter().enumerate() {
+            out.push(*q, solutions.is_singular(i));
+        }
+    }
+}
+
+/// How the free joint of a 7-DOF arm (the one [`InverseKinematics::FREE_JOINT`] names) is
+/// chosen; chains without one ignore it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FreeJoint {
+    /// This value.
+    Value(f64),
+    /// The value whose solutions come nearest the seed (the middle of the limits without a
+    /// seed).
+    Nearest,
+    /// Every value from the lower to the upper limit (`-π` to `π` where unbounded) in steps
+    /// of this size, with the solutions of all of them.
+    Sweep(f64),
+}
+
+/// What a caller asks of one IK solve; built with [`IkRequest::new`] and the setters, solved
+/// with [`IkRequest::solve`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IkRequest<const N: usize> {
+    /// The tool (TCP) frame in the chain's tip frame: the pose given is the tool's.
+    pub tool: Option<Isometry3<f64>>,
+    /// The chain's base frame in the caller's world frame: the pose given is in the world.
+    pub base: Option<Isometry3<f64>>,
+    /// Lower limits, applied on top of the robot's (`-inf` for none).
+    pub lower: [f64; N],
+    /// Upper limits, applied on top of the robot's (`+inf` for none).
+    pub upper: [f64; N],
+    /// The configuration the solutions should be near.
+    pub seed: Option<[f64; N]>,
+    /// The free-joint policy.
+    pub free: FreeJoint,
+}
+
+impl<const N: usize> Default for IkRequest<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> IkRequest<N> {
+    /// No tool, no base, the robot's limits, no seed, free joint at 0.
+    pub const fn new() -> Self {
+        IkRequest {
+            tool: None,
+            base: None,
+            lower: [f64::NEG_INFINITY; N],
+            upper: [f64::INFINITY; N],
+            seed: None,
+            free: FreeJoint::Value(0.0),
+        }
+    }
+
+    /// The tool frame in the tip frame.
+    pub fn tool(mut self, tool: Isometry3<f64>) -> Self {
+        self.tool = Some(tool);
+        self
+    }
+
+    /// The base frame in the world frame.
+    pub fn base(mut self, base: Isometry3<f64>) -> Self {
+        self.base = Some(base);
+        self
+    }
+
+    /// Limits for joint `joint` (index in `JOINT_NAMES`), on top of the robot's; ignored for
+    /// an index out of range.
+    pub fn limit(mut self, joint: usize, lower: f64, upper: f64) -> Self {
+        if joint < N {
+            self.lower[joint] = lower;
+            self.upper[joint] = upper;
+        }
+        self
+    }
+
+    /// A seed: solutions nearest it first.
+    pub fn seed(mut self, seed: [f64; N]) -> Self {
+        self.seed = Some(seed);
+        self
+    }
+
+    /// The free-joint policy.
+    pub fn free(mut self, free: FreeJoint) -> Self {
+        self.free = free;
+        self
+    }
+
+    /// The tip pose, in the chain's base frame, that puts the tool at `pose` (in the world).
+    pub fn tip_target(&self, pose: &Isometry3<f64>) -> Isometry3<f64> {
+        let mut target = *pose;
+        if let Some(base) = &self.base {
+            target = base.inverse() * target;
+        }
+        if let Some(tool) = &self.tool {
+            target *= tool.inverse();
+        }
+        target
+    }
+
+    /// The limits in force: the robot's and the request's, whichever is tighter.
+    pub fn limits(&self, chain: &impl IkChain<N>) -> ([f64; N], [f64; N]) {
+        let (lower, upper) = (chain.lower(), chain.upper());
+        (
+            core::array::from_fn(|i| lower[i].max(self.lower[i])),
+            core::array::from_fn(|i| upper[i].min(self.upper[i])),
+        )
+    }
+
+    /// Every solution of the request for the tool pose `pose` on the generated chain `R`, up
+    /// to `CAP` (the result says when it was truncated).
+    pub fn solve<R: InverseKinematics<N>, const CAP: usize>(
+        &self,
+        pose: &Isometry3<f64>,
+    ) -> Solutions<N, CAP> {
+        let mut out = Solutions::new();
+        self.solve_on(&Generated::<R>::new(), pose, &mut out);
+        out
+    }
+
+    /// [`IkRequest::solve`] on any [`IkChain`], into a given container (cleared first).
+    pub fn solve_on<const CAP: usize>(
+        &self,
+        chain: &impl IkChain<N>,
+        pose: &Isometry3<f64>,
+        out: &mut Solutions<N, CAP>,
+    ) {
+        *out = Solutions::new();
+        let (lower, upper) = self.limits(chain);
+        if (0..N).any(|i| lower[i].partial_cmp(&upper[i]).is_none_or(|o| o.is_gt())) {
+            return;
+        }
+        let solver = Solver {
+            chain,
+            request: self,
+            target: matrix_from_isometry(&self.tip_target(pose)),
+            lower,
+            upper,
+            task: chain.task(),
+            revolute: chain.revolute(),
+            hold: chain.free_joint(),
+        };
+        match (solver.hold, self.free) {
+            (None, _) => solver.collect(0.0, out),
+            (Some(_), FreeJoint::Value(value)) => solver.collect(value, out),
+            (Some(free), FreeJoint::Sweep(step)) => {
+                let (from, to) = free_range(lower[free], upper[free], solver.revolute[free]);
+                if step.is_nan() || step <= 0.0 || !(to - from).is_finite() {
+                    return;
+                }
+                let steps = ((to - from) / step).floor().min(MAX_SWEEP as f64) as usize;
+                for k in 0..=steps {
+                    solver.collect(from + k as f64 * step, out);
+                }
+            }
+            (Some(free), FreeJoint::Nearest) => {
+                let value = solver.nearest_free_value(free);
+                solver.collect(value, out);
+            }
+        }
+        if let Some(seed) = &self.seed {
+            out.sort_by_distance(seed);
+        }
+    }
+}
+
+/// The range a free joint is swept or searched over.
+fn free_range(lower: f64, upper: f64, revolute: bool) -> (f64, f64) {
+    if revolute {
+        (lower.max(-PI), upper.min(PI))
+    } else {
+        (lower, upper)
+    }
+}
+
+/// One request's solve: the tip target and the limits in force.
+struct Solver<'a, C, const N: usize> {
+    chain: &'a C,
+    request: &'a IkRequest<N>,
+    target: [[f64; 4]; 4],
+    lower: [f64; N],
+    upper: [f64; N],
+    task: Task,
+    revolute: [bool; N],
+    hold: Option<usize>,
+}
+
+impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
+    /// Adds the solutions for one free-joint value to `out`.
+    fn collect<const CAP: usize>(&self, free: f64, out: &mut Solutions<N, CAP>) {
+        let mut solutions = Solutions::<N, 64>::new();
+        self.chain.solutions(&self.target, free, &mut solutions);
+        for (q, flagged) in solutions.iter() {
+            let goal = self.goal(q, free);
+            let mut q = nearest_variant(q, &goal, &self.lower, &self.upper, &self.revolute);
+            let singular = flagged || {
+                let a = task_jacobian(&self.chain.jacobian(&q), &self.task, self.hold);
+                is_singular(&a, &self.task)
+            };
+            if singular {
+                self.slide_toward(&mut q, &goal);
+            }
+            let within = (0..N).all(|j| q[j] >= self.lower[j] && q[j] <= self.upper[j]);
+            let known = out
+                .as_slice()
+                .iter()
+                .any(|p| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= DUPLICATE));
+            if within && !known {
+                out.push(q, singular);
+            }
+        }
+    }
+
+    /// Where a solution should be moved towards: the seed (with the free joint at its given
+    /// value), else the solution itself clamped within the limits.
+    fn goal(&self, q: &[f64; N], free: f64) -> [f64; N] {
+        let mut goal = match &self.request.seed {
+            Some(seed) => *seed,
+            None => core::array::from_fn(|i| q[i].clamp(self.lower[i], self.upper[i])),
+        };
+        if let Some(f) = self.hold {
+            goal[f] = free;
+        }
+        goal
+    }
+
+    /// Moves a singular solution along its self-motion towards `goal`, keeping it a solution
+    /// of `target` (refined on the exact model); keeps `q` unless the move brings it nearer.
+    fn slide_toward(&self, q: &mut [f64; N], goal: &[f64; N]) {
+        let chain = ExactChain {
+            fk: |q: &[f64; N]| self.chain.fk_matrix(q),
+            jacobian: |q: &[f64; N]| self.chain.jacobian(q),
+            task: &self.task,
+            lower: &self.lower,
+            upper: &self.upper,
+            revolute: &self.revolute,
+            hold: self.hold,
+            fk_sincos: None,
+        };
+        let mut moved = *q;
+        for _ in 0..8 {
+            let a = task_jacobian(&self.chain.jacobian(&moved), &self.task, self.hold);
+            let toward: [f64; N] = core::array::from_fn(|i| goal[i] - moved[i]);
+            let step = nullspace::self_motion(&a, &self.task, &toward);
+            let size = step.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+            for i in 0..N {
+                moved[i] = (moved[i] + step[i]).clamp(self.lower[i], self.upper[i]);
+            }
+            let residual = refine(&mut moved, &self.target, &chain, REFINE_ITERATIONS);
+            if residual.is_nan() || residual > ACCEPT {
+                return;
+            }
+            if size <= 1e-12 {
+                break;
+            }
+        }
+        if distance(&moved, goal) < distance(q, goal) {
+            *q = moved;
+        }
+    }
+
+    /// The free-joint value whose solutions come nearest the seed: the seed's own value when
+    /// it has solutions, else the best of a coarse scan, refined by golden-section search.
+    fn nearest_free_value(&self, free: usize) -> f64 {
+        let (from, to) = free_range(self.lower[free], self.upper[free], self.revolute[free]);
+        let Some(seed) = self.request.seed else {
+            return if (to - from).is_finite() {
+                0.5 * (from + to)
+            } else {
+                0.0
+            };
+        };
+        let cost = |value: f64| -> f64 {
+            let mut out = Solutions::<N, 64>::new();
+            self.collect(value, &mut out);
+            out.as_slice()
+                .iter()
+                .map(|q| distance(q, &seed))
+                .fold(f64::INFINITY, f64::min)
+        };
+        let own = seed[free].clamp(from, to);
+        if cost(own) <= 1e-18 || !(to - from).is_finite() {
+            return own;
+        }
+        const SCAN: usize = 64;
+        let width = (to - from) / SCAN as f64;
+        let (mut best, mut best_cost) = (own, cost(own));
+        for k in 0..=SCAN {
+            let value = from + k as f64 * width;
+            let c = cost(value);
+            if c < best_cost {
+                (best, best_cost) = (value, c);
+            }
+        }
+        // Golden-section search around the best sample.
+        let ratio = 0.5 * (crate::math::sqrt(5.0) - 1.0);
+        let (mut a, mut b) = ((best - width).max(from), (best + width).min(to));
+        for _ in 0..40 {
+            let x1 = b - ratio * (b - a);
+            let x2 = a + ratio * (b - a);
+            if cost(x1) <= cost(x2) {
+                b = x2;
+            } else {
+                a = x1;
+            }
+        }
+        let middle = 0.5 * (a + b);
+        if cost(middle) < best_cost {
+            middle
+        } else {
+            best
+        }
+    }
+}
+
+fn distance<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
