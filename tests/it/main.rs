@@ -7,6 +7,7 @@ mod ik_cases;
 mod robots;
 mod schema;
 mod seed;
+mod singular_bands;
 mod snapshots;
 mod subproblems;
 mod urdf_real;
