@@ -18,7 +18,7 @@
 //! assert!((root.first() - 0.7).abs() < 1e-15);
 //! ```
 
-use crate::__private::tolerance::{SUBPROBLEM_SLACK, SUBPROBLEM_ZERO};
+use crate::__private::tolerance::{DEGENERATE, DOUBLE_ROOT, NEAR_SINGULAR, SUBPROBLEM_SLACK};
 use nalgebra::Vector3;
 
 /// One solution of a subproblem: an angle with its sine and cosine (so callers need no more
@@ -316,14 +316,18 @@ pub fn sp1_terms(terms: Sp1Terms) -> Roots {
         ab,
         kab,
     } = terms;
-    // Squared magnitudes: no square roots on the common path.
-    let tiny = SUBPROBLEM_ZERO * SUBPROBLEM_ZERO * size.max(f64::MIN_POSITIVE);
-    if aa <= tiny || bb <= tiny {
+    // Squared magnitudes: no square roots on the common path. The projections `a`, `b` are
+    // accurate to rounding in absolute terms, so their angle is well defined down to
+    // `DEGENERATE`; below it every angle works and 0 is the representative.
+    let size = size.max(f64::MIN_POSITIVE);
+    let smaller = aa.min(bb);
+    if smaller <= DEGENERATE * DEGENERATE * size {
         return Roots::one(Root::ZERO, true);
     }
     // (a·b, k·(a×b)) = ‖a‖‖b‖ (cos θ, sin θ).
     let inverse = 1.0 / crate::math::sqrt(aa * bb);
-    Roots::one(Root::from_unit(ab * inverse, kab * inverse), false)
+    let near = smaller <= NEAR_SINGULAR * NEAR_SINGULAR * size;
+    Roots::one(Root::from_unit(ab * inverse, kab * inverse), near)
 }
 
 /// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: two solutions, one (tangent, or the
@@ -372,8 +376,9 @@ pub struct Sp4Terms {
 pub fn sp4_terms(terms: Sp4Terms) -> Roots {
     let Sp4Terms { a, b, rhs, scale } = terms;
     let r = crate::math::sqrt(a * a + b * b);
-    if r <= SUBPROBLEM_ZERO * scale.max(f64::MIN_POSITIVE) {
-        return if rhs.abs() <= SUBPROBLEM_ZERO * scale.max(f64::MIN_POSITIVE) {
+    let scale = scale.max(f64::MIN_POSITIVE);
+    if r <= DEGENERATE * scale {
+        return if rhs.abs() <= DEGENERATE * scale {
             Roots::one(Root::ZERO, true)
         } else {
             Roots::NONE
@@ -389,7 +394,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
     if cosine.abs() >= 1.0 {
         let sign = cosine.signum();
         let excess = cosine.abs() - 1.0;
-        if excess <= SUBPROBLEM_ZERO * SUBPROBLEM_ZERO {
+        if excess <= DOUBLE_ROOT {
             return Roots::one(Root::from_cos_sin(sign * cos_phi, sign * sin_phi), true);
         }
         // Just out of the ideal model's range: the two mirror images of the missing roots
@@ -410,7 +415,8 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
             singular: true,
         };
     }
-    let sine = crate::math::sqrt(1.0 - cosine * cosine);
+    // 1 − cos² as (1 − |cos|)(1 + |cos|): no cancellation near a double root.
+    let sine = crate::math::sqrt((1.0 - cosine.abs()) * (1.0 + cosine.abs()));
     // θ = φ ± δ with cos δ = cosine, sin δ = sine.
     // Products of unit pairs are unit pairs: no normalisation needed.
     let plus = Root::from_unit(
@@ -421,7 +427,12 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
         cos_phi * cosine + sin_phi * sine,
         sin_phi * cosine - cos_phi * sine,
     );
-    Roots::two(plus, minus)
+    Roots {
+        values: [plus, minus],
+        len: 2,
+        // Near a double root or a degenerate (constant) equation.
+        singular: sine <= NEAR_SINGULAR || r <= NEAR_SINGULAR * scale,
+    }
 }
 
 /// Subproblem 3: `θ` with `‖R(k, θ)·p1 − p2‖ = d`.
@@ -474,7 +485,7 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
     let cross = k1.cross(k2);
     let sin2 = cross.norm_squared();
     let scale = p1.norm().max(p2.norm());
-    if sin2 <= SUBPROBLEM_ZERO * SUBPROBLEM_ZERO || scale <= f64::MIN_POSITIVE {
+    if sin2 <= DOUBLE_ROOT || scale <= f64::MIN_POSITIVE {
         return Pairs::NONE;
     }
     let (a1, a2) = (k1.dot(p1), k2.dot(p2));
@@ -483,7 +494,7 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
     let in_plane = k1 * alpha + k2 * beta;
     let radius_sq = 0.5 * (p1.norm_squared() + p2.norm_squared());
     let gamma_sq = (radius_sq - in_plane.norm_squared()) / sin2;
-    let tolerance = SUBPROBLEM_ZERO * scale * scale / sin2;
+    let tolerance = DOUBLE_ROOT * scale * scale / sin2;
     if gamma_sq < -SUBPROBLEM_SLACK * scale * scale / sin2 {
         return Pairs::NONE;
     }
@@ -518,7 +529,7 @@ pub fn sp2(p1: &Vector3<f64>, p2: &Vector3<f64>, k1: &Vector3<f64>, k2: &Vector3
     Pairs {
         values: [first, second],
         len: 2,
-        singular: s1 || s2,
+        singular: s1 || s2 || gamma_sq * sin2 <= NEAR_SINGULAR * NEAR_SINGULAR * scale * scale,
     }
 }
 
@@ -531,7 +542,7 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
     if disc < -SUBPROBLEM_SLACK * scale {
         return Roots::NONE;
     }
-    if disc.abs() <= SUBPROBLEM_ZERO * scale {
+    if disc.abs() <= DOUBLE_ROOT * scale {
         return Roots::one(Root::length(-b), true);
     }
     if disc < 0.0 {
@@ -544,7 +555,11 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
         };
     }
     let root = crate::math::sqrt(disc);
-    Roots::two(Root::length(-b + root), Root::length(-b - root))
+    Roots {
+        values: [Root::length(-b + root), Root::length(-b - root)],
+        len: 2,
+        singular: disc <= NEAR_SINGULAR * NEAR_SINGULAR * scale,
+    }
 }
 
 #[cfg(test)]

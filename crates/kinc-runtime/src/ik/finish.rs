@@ -5,7 +5,9 @@ use super::limits::{within_limits, within_limits_by};
 use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
-use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, RANK};
+use crate::__private::tolerance::{
+    ACCEPT, DUPLICATE, EXACT, PREFILTER, RANK, SINGULAR_DUPLICATE,
+};
 use crate::subproblem::wrap;
 use nalgebra::SMatrix;
 
@@ -54,10 +56,22 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         // least-squares answer that refinement turned into a solution) is singular only if the
         // task Jacobian at the solution has lost rank.
         let singular = singular && !well_conditioned(&q, chain);
+        // A double root (full stretch) or an exact singularity's representatives, refined from
+        // two candidates on a rank-deficient Jacobian, meet only to about the square root of
+        // rounding: there they are one solution within `SINGULAR_DUPLICATE`.
+        let duplicate = |i: usize, other: &[f64; N]| {
+            let tolerance = if singular && accepted.is_singular(i) {
+                SINGULAR_DUPLICATE
+            } else {
+                DUPLICATE
+            };
+            same(other, &q, chain.revolute, tolerance)
+        };
         if let Some(i) = accepted
             .as_slice()
             .iter()
-            .position(|other| same(other, &q, chain.revolute))
+            .enumerate()
+            .position(|(i, other)| duplicate(i, other))
         {
             if singular {
                 accepted.mark_singular(i);
@@ -73,14 +87,22 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
     }
 }
 
-/// Whether the task Jacobian at `q` has full rank with room to spare (smallest singular value
-/// above 1e-6 of the largest).
+/// Whether the task Jacobian at `q` has full rank with room to spare: its smallest singular
+/// value above 1e-6 of the largest ([`RANK`]), with the position rows divided by the chain's
+/// reach at `q` (the largest lever arm of a joint), so that metres and radians weigh alike
+/// whatever the robot's size.
 fn well_conditioned<const N: usize, F, J>(q: &[f64; N], chain: &ExactChain<'_, N, F, J>) -> bool
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let j = (chain.jacobian)(q);
+    let mut j = (chain.jacobian)(q);
+    let reach = (0..N)
+        .map(|c| j.fixed_view::<3, 1>(0, c).norm())
+        .fold(0.0, f64::max);
+    if reach > 0.0 {
+        j.fixed_rows_mut::<3>(0).scale_mut(1.0 / reach);
+    }
     let count = chain.task.count;
     let mut rows = SMatrix::<f64, 6, N>::zeros();
     for (r, row) in chain.task.rows[..count].iter().enumerate() {
@@ -110,7 +132,7 @@ fn matches(actual: &[[f64; 4]; 4], target: &[[f64; 4]; 4], task: &Task) -> bool 
     }
 }
 
-fn same<const N: usize>(a: &[f64; N], b: &[f64; N], revolute: &[bool; N]) -> bool {
+fn same<const N: usize>(a: &[f64; N], b: &[f64; N], revolute: &[bool; N], tolerance: f64) -> bool {
     (0..N).all(|i| {
         let d = a[i] - b[i];
         // Both are already within the limits; only a difference near 2π needs wrapping.
@@ -119,6 +141,6 @@ fn same<const N: usize>(a: &[f64; N], b: &[f64; N], revolute: &[bool; N]) -> boo
         } else {
             d
         };
-        d.abs() <= DUPLICATE
+        d.abs() <= tolerance
     })
 }

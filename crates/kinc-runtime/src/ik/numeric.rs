@@ -23,7 +23,9 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
         let mut q = *seed;
         let residual = damped_least_squares(&mut q, target, chain, 100, 1e-3, true);
         if residual <= ACCEPT && q.iter().all(|x| x.is_finite()) {
-            raw.push(q, [0.0; N], [1.0; N], false);
+            // Flagged, so that `finish` checks every numeric solution's Jacobian for a
+            // singularity (numeric solves are slow anyway; closed forms check only flagged ones).
+            raw.push(q, [0.0; N], [1.0; N], true);
         }
     }
     finish(&raw, target, chain, out);

@@ -10,6 +10,11 @@ pub const CONVERGED: f64 = 1e-14;
 /// Two solutions closer than this (in every joint) are the same.
 pub const DUPLICATE: f64 = 1e-8;
 
+/// Two singular solutions (rank-deficient task Jacobian) closer than this in every joint are
+/// the same: a double root or an exact singularity's representative, refined from two
+/// candidates, converges only to about the square root of rounding along the lost direction.
+pub const SINGULAR_DUPLICATE: f64 = 1e-6;
+
 /// How far beyond a limit a solution may be and still be clamped onto it.
 pub const LIMIT_SLACK: f64 = 1e-9;
 
@@ -24,8 +29,21 @@ pub const EXACT: f64 = 1e-11;
 /// fraction of its largest (singular values above 1e-6 of the largest).
 pub const RANK: f64 = 1e-12;
 
-/// Relative tolerance below which a quantity of a subproblem counts as zero.
-pub const SUBPROBLEM_ZERO: f64 = 1e-9;
+/// Relative size (of a projection, or of a subproblem's coefficients, against the size of its
+/// vectors) below which a subproblem is exactly degenerate: every angle solves it and a
+/// representative is returned. It is a few hundred rounding errors, so a configuration
+/// `1e-12` rad from a singularity still has its own angles (the projections that define them
+/// are accurate to rounding in absolute terms, whatever their size).
+pub const DEGENERATE: f64 = 1e-13;
+
+/// Relative squared separation below which two roots of a subproblem are one double root
+/// (rounding noise: a root pair `1e-9` apart is kept as two).
+pub const DOUBLE_ROOT: f64 = 1e-18;
+
+/// Relative size below which a subproblem's answer is flagged as near a singularity, so that
+/// the finishing stage checks the task Jacobian (only then: the common path does no extra
+/// work) and flags the solution singular when [`RANK`] says so.
+pub const NEAR_SINGULAR: f64 = 1e-6;
 
 /// How far (relatively) a subproblem may be from solvable for its least-squares solution to be
 /// returned, flagged singular, instead of none. Plans solve an idealized geometry; for a robot

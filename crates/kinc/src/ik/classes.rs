@@ -9,6 +9,7 @@ use super::geometry::{Line, ZeroPose};
 use super::plan::{Output, Plan, ScalarExpr, Step, VecExpr};
 use crate::chain::MotionKind;
 use crate::geom::Frame;
+use crate::tolerance;
 use kinc_runtime::ik::Task;
 use nalgebra::Vector3;
 
@@ -373,11 +374,50 @@ fn arm_rotation(g: &Geometry, v: VecExpr, inverse: bool) -> VecExpr {
     }
 }
 
+/// Whether a wrist's axes `first ⟂ middle ⟂ last` (the orthogonal wrists of industrial arms,
+/// whose first and last axes align at the wrist singularity).
+fn orthogonal_wrist(first: &Vector3<f64>, middle: &Vector3<f64>, last: &Vector3<f64>) -> bool {
+    first.dot(middle).abs() <= tolerance::RIGHT_ANGLE && middle.dot(last).abs() <= tolerance::RIGHT_ANGLE
+}
+
 /// Solves the spherical wrist (joints 3, 4, 5) from `R_3 R_4 R_5 = (R_0 R_1 R_2)ᵀ R_P`.
+///
+/// An orthogonal wrist is solved as Euler angles, each from an angle between projections
+/// (atan2), so configurations down to `1e-12` rad from the wrist singularity keep their own
+/// angles: the first joint from the plane the middle joint keeps its image in, then the middle
+/// joint, then the last one from a vector across its axis, consistently with the first two
+/// (at the singularity, the representative's split of the aligned pair is exact).
 pub(crate) fn wrist_orientation(g: &Geometry, b: &mut Builder) {
     let (h3, h4, h5) = (g.h(3), g.h(4), g.h(5));
     // a = R_wrist·h5
     let a = b.keep(arm_rotation(g, g.rot_p(h5.clone()), true));
+    let [d3, d4, d5] = [3, 4, 5].map(|j| g.lines[j].direction);
+    if orthogonal_wrist(&d3, &d4, &d5) {
+        // R(h3, −θ3)·a = R(h4, θ4)·h5 is perpendicular to h4.
+        b.push(Step::Sp4 {
+            theta: 3,
+            h: h4.clone(),
+            p: a.clone(),
+            k: VecExpr::negated(h3.clone()),
+            d: ScalarExpr::Const(0.0),
+        });
+        b.push(Step::Sp1 {
+            theta: 4,
+            p1: h5.clone(),
+            p2: rotated(g, 3, true, a),
+            k: h4.clone(),
+        });
+        // R(h5, θ5)·x = R(h4, −θ4)·R(h3, −θ3)·R_wrist·x for x = h4, across h5.
+        let x = h4;
+        let image = arm_rotation(g, g.rot_p(x.clone()), true);
+        b.push(Step::Sp1 {
+            theta: 5,
+            p1: x,
+            p2: rotated(g, 4, true, rotated(g, 3, true, image)),
+            k: h5,
+        });
+        return;
+    }
     b.push(Step::Sp4 {
         theta: 4,
         h: h3.clone(),
@@ -417,47 +457,82 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: VecExpr, wr
         k: VecExpr::negated(h0),
         d: ScalarExpr::dot(h.clone(), VecExpr::minus(x_point.clone(), o0)),
     });
-    match wrist {
-        2 => {
+    let phi = match wrist {
+        2 if orthogonal_wrist(&g.lines[1].direction, &g.lines[4].direction, &g.lines[5].direction) => {
+            // An orthogonal wrist as Euler angles (see `wrist_orientation`), φ first:
+            // a = R_0ᵀ R_P h5 = R(h, φ)·R_4·h5, and R(h, −φ)·a = R_4·h5 is perpendicular to h4.
             let (h4, h5) = (g.h(4), g.h(5));
-            // hᵀ R_0ᵀ R_P h5 = hᵀ R_4 h5
+            let a = b.keep(rotated(g, 0, true, g.rot_p(h5.clone())));
+            let phi = b.aux();
             b.push(Step::Sp4 {
-                theta: 4,
-                h: h.clone(),
-                p: h5.clone(),
-                k: h4,
-                d: ScalarExpr::dot(h.clone(), rotated(g, 0, true, g.rot_p(h5.clone()))),
+                theta: phi,
+                h: h4.clone(),
+                p: a.clone(),
+                k: VecExpr::negated(h.clone()),
+                d: ScalarExpr::Const(0.0),
             });
-            // R(−h5, θ5)·R(h4, −θ4)·h = R_Pᵀ R_0 h
+            b.push(Step::Sp1 {
+                theta: 4,
+                p1: h5.clone(),
+                p2: VecExpr::joint(h.clone(), phi, true, a),
+                k: h4.clone(),
+            });
+            // R(h5, θ5)·x = R(h4, −θ4)·R(h, −φ)·R_0ᵀ R_P·x for x = h4, across h5.
+            let x = h4;
+            let image = VecExpr::joint(h.clone(), phi, true, rotated(g, 0, true, g.rot_p(x.clone())));
             b.push(Step::Sp1 {
                 theta: 5,
-                p1: rotated(g, 4, true, h.clone()),
-                p2: g.unrot_p(rotated(g, 0, false, h.clone())),
-                k: VecExpr::negated(h5),
+                p1: x,
+                p2: rotated(g, 4, true, image),
+                k: h5,
             });
+            phi
         }
-        1 => {
-            // R(−h4, θ4)·h = R_Pᵀ R_0 h
+        _ => {
+            match wrist {
+                2 => {
+                    let (h4, h5) = (g.h(4), g.h(5));
+                    // hᵀ R_0ᵀ R_P h5 = hᵀ R_4 h5
+                    b.push(Step::Sp4 {
+                        theta: 4,
+                        h: h.clone(),
+                        p: h5.clone(),
+                        k: h4,
+                        d: ScalarExpr::dot(h.clone(), rotated(g, 0, true, g.rot_p(h5.clone()))),
+                    });
+                    // R(−h5, θ5)·R(h4, −θ4)·h = R_Pᵀ R_0 h
+                    b.push(Step::Sp1 {
+                        theta: 5,
+                        p1: rotated(g, 4, true, h.clone()),
+                        p2: g.unrot_p(rotated(g, 0, false, h.clone())),
+                        k: VecExpr::negated(h5),
+                    });
+                }
+                1 => {
+                    // R(−h4, θ4)·h = R_Pᵀ R_0 h
+                    b.push(Step::Sp1 {
+                        theta: 4,
+                        p1: h.clone(),
+                        p2: g.unrot_p(rotated(g, 0, false, h.clone())),
+                        k: VecExpr::negated(g.h(4)),
+                    });
+                }
+                _ => {}
+            }
+            // The wrist's inverse rotation R_wristᵀ·v = R_{last}ᵀ ⋯ R_4ᵀ·v.
+            let unwrist = |v: VecExpr| (4..4 + wrist).fold(v, |acc, j| rotated(g, j, true, acc));
+            // φ with R(h, φ) = R_0ᵀ R_P R_wristᵀ, from a vector not along h.
+            let u = VecExpr::c(least_aligned(&g.lines[1].direction));
+            let phi = b.aux();
             b.push(Step::Sp1 {
-                theta: 4,
-                p1: h.clone(),
-                p2: g.unrot_p(rotated(g, 0, false, h.clone())),
-                k: VecExpr::negated(g.h(4)),
+                theta: phi,
+                p1: u.clone(),
+                p2: rotated(g, 0, true, g.rot_p(unwrist(u))),
+                k: h.clone(),
             });
+            phi
         }
-        _ => {}
-    }
-    // The wrist's inverse rotation R_wristᵀ·v = R_{last}ᵀ ⋯ R_4ᵀ·v.
-    let unwrist = |v: VecExpr| (4..4 + wrist).fold(v, |acc, j| rotated(g, j, true, acc));
-    // φ with R(h, φ) = R_0ᵀ R_P R_wristᵀ, from a vector not along h.
-    let u = VecExpr::c(least_aligned(&g.lines[1].direction));
-    let phi = b.aux();
-    b.push(Step::Sp1 {
-        theta: phi,
-        p1: u.clone(),
-        p2: rotated(g, 0, true, g.rot_p(unwrist(u))),
-        k: h.clone(),
-    });
+    };
     // M_1 M_2 o_3 = M_0⁻¹ x − R(h, φ)(X − o_3)
     let v = unmove(g, 0, x);
     let target = b.keep(VecExpr::minus(
