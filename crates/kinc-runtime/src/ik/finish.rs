@@ -5,9 +5,7 @@ use super::limits::{within_limits, within_limits_by};
 use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
-use crate::__private::tolerance::{
-    ACCEPT, DUPLICATE, EXACT, PREFILTER, RANK, SINGULAR_DUPLICATE,
-};
+use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, RANK, SINGULAR_DUPLICATE};
 use crate::subproblem::wrap;
 use nalgebra::SMatrix;
 

@@ -377,7 +377,8 @@ fn arm_rotation(g: &Geometry, v: VecExpr, inverse: bool) -> VecExpr {
 /// Whether a wrist's axes `first ⟂ middle ⟂ last` (the orthogonal wrists of industrial arms,
 /// whose first and last axes align at the wrist singularity).
 fn orthogonal_wrist(first: &Vector3<f64>, middle: &Vector3<f64>, last: &Vector3<f64>) -> bool {
-    first.dot(middle).abs() <= tolerance::RIGHT_ANGLE && middle.dot(last).abs() <= tolerance::RIGHT_ANGLE
+    first.dot(middle).abs() <= tolerance::RIGHT_ANGLE
+        && middle.dot(last).abs() <= tolerance::RIGHT_ANGLE
 }
 
 /// Solves the spherical wrist (joints 3, 4, 5) from `R_3 R_4 R_5 = (R_0 R_1 R_2)ᵀ R_P`.
@@ -458,7 +459,12 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: VecExpr, wr
         d: ScalarExpr::dot(h.clone(), VecExpr::minus(x_point.clone(), o0)),
     });
     let phi = match wrist {
-        2 if orthogonal_wrist(&g.lines[1].direction, &g.lines[4].direction, &g.lines[5].direction) => {
+        2 if orthogonal_wrist(
+            &g.lines[1].direction,
+            &g.lines[4].direction,
+            &g.lines[5].direction,
+        ) =>
+        {
             // An orthogonal wrist as Euler angles (see `wrist_orientation`), φ first:
             // a = R_0ᵀ R_P h5 = R(h, φ)·R_4·h5, and R(h, −φ)·a = R_4·h5 is perpendicular to h4.
             let (h4, h5) = (g.h(4), g.h(5));
@@ -479,7 +485,12 @@ pub(crate) fn three_parallel(g: &Geometry, b: &mut Builder, x_point: VecExpr, wr
             });
             // R(h5, θ5)·x = R(h4, −θ4)·R(h, −φ)·R_0ᵀ R_P·x for x = h4, across h5.
             let x = h4;
-            let image = VecExpr::joint(h.clone(), phi, true, rotated(g, 0, true, g.rot_p(x.clone())));
+            let image = VecExpr::joint(
+                h.clone(),
+                phi,
+                true,
+                rotated(g, 0, true, g.rot_p(x.clone())),
+            );
             b.push(Step::Sp1 {
                 theta: 5,
                 p1: x,
