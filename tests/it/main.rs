@@ -8,6 +8,7 @@ mod request;
 mod robots;
 mod schema;
 mod seed;
+mod singular_bands;
 mod snapshots;
 mod subproblems;
 mod urdf_real;
