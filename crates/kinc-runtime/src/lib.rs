@@ -58,6 +58,7 @@ pub mod ik;
 pub mod lanes;
 pub mod math;
 pub mod poe;
+mod search;
 mod subproblem;
 
 pub use nalgebra;

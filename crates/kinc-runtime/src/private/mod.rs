@@ -16,6 +16,11 @@ pub mod subproblem {
     pub use crate::subproblem::*;
 }
 
+/// Complete IK by a one-dimensional search, for 6R arms without a closed form.
+pub mod search {
+    pub use crate::search::*;
+}
+
 pub use crate::ik::finish::finish;
 pub use crate::ik::numeric::{numeric, seeds};
 pub use crate::ik::refine::{ExactChain, FkSinCos, REFINE_ITERATIONS, refine};

@@ -1,0 +1,266 @@
+//! The offset-wrist chain with its search joint fixed: the remaining five joints in closed
+//! form, branch by branch, and the one scalar equation left over.
+//!
+//! The last two axes meet in the wrist point `W`, which the target places exactly. With the
+//! search joint at `t`, the three position joints (two of them meeting in the shoulder point
+//! `O`) put `W` there: subproblem 3 gives the joint after the shoulder pair (the distance from
+//! `O`), subproblem 2 the pair. The wrist pair must then turn the last axis onto its target
+//! direction, which it can only if that direction keeps its angle with the fifth axis: the
+//! difference of the two cosines is the branch's error, zero at a solution.
+
+use super::{OffsetWrist, Search};
+use crate::math;
+use nalgebra::{Matrix3, Vector3};
+
+/// An angle as a unit `(cos, sin)` pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Turn {
+    pub c: f64,
+    pub s: f64,
+}
+
+impl Turn {
+    pub(crate) const ZERO: Turn = Turn { c: 1.0, s: 0.0 };
+
+    pub(crate) fn of(angle: f64) -> Turn {
+        let (s, c) = math::sin_cos(angle);
+        Turn { c, s }
+    }
+
+    /// The angle with cosine and sine proportional to `c`, `s` (zero when both vanish).
+    fn from_cos_sin(c: f64, s: f64) -> Turn {
+        let r = math::sqrt(c * c + s * s);
+        if r > f64::MIN_POSITIVE {
+            Turn { c: c / r, s: s / r }
+        } else {
+            Turn::ZERO
+        }
+    }
+
+    fn negated(self) -> Turn {
+        Turn {
+            c: self.c,
+            s: -self.s,
+        }
+    }
+
+    pub(crate) fn angle(self) -> f64 {
+        math::atan2(self.s, self.c)
+    }
+}
+
+/// `R(k, turn)·p`.
+#[inline(always)]
+fn rotate(k: &Vector3<f64>, turn: Turn, p: &Vector3<f64>) -> Vector3<f64> {
+    p * turn.c + k.cross(p) * turn.s + k * (k.dot(p) * (1.0 - turn.c))
+}
+
+/// The angle turning `from` onto `to` about `k` (their parts across `k`).
+#[inline(always)]
+fn turn_onto(k: &Vector3<f64>, from: &Vector3<f64>, to: &Vector3<f64>) -> Turn {
+    let a = from - k * k.dot(from);
+    let b = to - k * k.dot(to);
+    Turn::from_cos_sin(a.dot(&b), k.dot(&a.cross(&b)))
+}
+
+/// One branch's value at a search angle: its error and how far inside its domain it is
+/// (negative outside: a subproblem had no real solution, and the values are the boundary's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Value {
+    pub error: f64,
+    pub margin: f64,
+}
+
+/// The target, reduced to what the search needs.
+pub(crate) struct Goal {
+    /// Where the target puts the wrist point.
+    wrist: Vector3<f64>,
+    /// The target orientation with the zero-pose tip rotation taken out (`R₀⋯R₅`).
+    rotation: Matrix3<f64>,
+    /// `rotation · h₅`: where the last axis must point.
+    last_axis: Vector3<f64>,
+}
+
+/// The geometry in vector form, derived once per call from the constant table.
+pub(crate) struct Geometry {
+    h: [Vector3<f64>; 6],
+    c: [Vector3<f64>; 6],
+    wrist: Vector3<f64>,
+    shoulder: Vector3<f64>,
+    search: Search,
+    /// `h₄·h₅`: the angle the wrist pair keeps.
+    wrist_cosine: f64,
+}
+
+/// The first joint of the three that place the wrist point.
+fn first_position_joint(search: Search) -> usize {
+    match search {
+        Search::First => 1,
+        Search::Fourth => 0,
+    }
+}
+
+impl Geometry {
+    pub(crate) fn new(table: &OffsetWrist) -> Geometry {
+        let v = |a: &[f64; 3]| Vector3::new(a[0], a[1], a[2]);
+        let h = core::array::from_fn(|i| v(&table.poe.h[i]));
+        let mut c = [Vector3::zeros(); 6];
+        let mut point = Vector3::zeros();
+        for (i, ci) in c.iter_mut().enumerate() {
+            point += v(&table.poe.p[i]);
+            *ci = point;
+        }
+        let h: [Vector3<f64>; 6] = h;
+        Geometry {
+            wrist_cosine: h[4].dot(&h[5]),
+            h,
+            c,
+            wrist: v(&table.wrist),
+            shoulder: v(&table.shoulder),
+            search: table.search,
+        }
+    }
+
+    /// The target `(rotation, position)` of the tip, reduced.
+    pub(crate) fn goal(
+        &self,
+        table: &OffsetWrist,
+        rotation: &Matrix3<f64>,
+        position: &Vector3<f64>,
+    ) -> Goal {
+        let t = &table.poe.tip_rotation;
+        let tip_rotation = Matrix3::new(
+            t[0][0], t[0][1], t[0][2], t[1][0], t[1][1], t[1][2], t[2][0], t[2][1], t[2][2],
+        );
+        let tip_position = self.c[5] + {
+            let p = &table.poe.p[6];
+            Vector3::new(p[0], p[1], p[2])
+        };
+        let reduced = rotation * tip_rotation.transpose();
+        Goal {
+            wrist: position + reduced * (self.wrist - tip_position),
+            last_axis: reduced * self.h[5],
+            rotation: reduced,
+        }
+    }
+
+    /// The first four joints' angles on each of the four branches at search angle `t`, with
+    /// each branch's margin (see [`Value`]).
+    pub(crate) fn position(&self, goal: &Goal, t: Turn) -> [([Turn; 4], f64); 4] {
+        let a = first_position_joint(self.search);
+        let (x, y) = match self.search {
+            Search::Fourth => (
+                self.c[3] + rotate(&self.h[3], t, &(self.wrist - self.c[3])),
+                goal.wrist,
+            ),
+            Search::First => (
+                self.wrist,
+                self.c[0] + rotate(&self.h[0], t.negated(), &(goal.wrist - self.c[0])),
+            ),
+        };
+        let o = self.shoulder;
+        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let c3 = self.c[a + 2];
+        // Subproblem 3: the third position joint sets the wrist point's distance from O.
+        let p = x - c3;
+        let q = o - c3;
+        let d2 = (y - o).norm_squared();
+        let kp = h3.dot(&p);
+        let big_a = q.dot(&(p - h3 * kp));
+        let big_b = q.dot(&h3.cross(&p));
+        let rhs = 0.5 * (p.norm_squared() + q.norm_squared() - d2) - q.dot(h3) * kp;
+        let r = math::sqrt(big_a * big_a + big_b * big_b);
+        let (phi, cosine) = if r > f64::MIN_POSITIVE {
+            (Turn { c: big_a / r, s: big_b / r }, rhs / r)
+        } else {
+            (Turn::ZERO, 2.0)
+        };
+        let margin3 = 1.0 - cosine * cosine;
+        let cd = cosine.clamp(-1.0, 1.0);
+        let sd = math::sqrt((1.0 - cd * cd).max(0.0));
+        let third = [
+            Turn {
+                c: phi.c * cd - phi.s * sd,
+                s: phi.s * cd + phi.c * sd,
+            },
+            Turn {
+                c: phi.c * cd + phi.s * sd,
+                s: phi.s * cd - phi.c * sd,
+            },
+        ];
+        // Subproblem 2: R(h1, θ1)·R(h2, θ2)·(U − O) = Y − O.
+        let target = y - o;
+        let c12 = h1.dot(h2);
+        let cross = h1.cross(h2);
+        let sin2 = cross.norm_squared();
+        let mut out = [([Turn::ZERO; 4], -1.0); 4];
+        for (i, t3) in third.iter().enumerate() {
+            let moved = c3 + rotate(h3, *t3, &p) - o;
+            let (a1, a2) = (h1.dot(&target), h2.dot(&moved));
+            let alpha = (a1 - c12 * a2) / sin2;
+            let beta = (a2 - c12 * a1) / sin2;
+            let in_plane = h1 * alpha + h2 * beta;
+            let radius = 0.5 * (target.norm_squared() + moved.norm_squared());
+            let gamma2 = (radius - in_plane.norm_squared()) / sin2;
+            let margin2 = gamma2 * sin2 / radius.max(f64::MIN_POSITIVE);
+            let gamma = math::sqrt(gamma2.max(0.0));
+            for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
+                let common = in_plane + cross * (sign * gamma);
+                let t2 = turn_onto(h2, &moved, &common);
+                let t1 = turn_onto(h1, &common, &target);
+                let mut turns = [Turn::ZERO; 4];
+                let search_index = 3 - 3 * a; // 3 when a = 0, 0 when a = 1
+                turns[search_index] = t;
+                turns[a] = t1;
+                turns[a + 1] = t2;
+                turns[a + 2] = *t3;
+                out[2 * i + j] = (turns, margin3.min(margin2));
+            }
+        }
+        out
+    }
+
+    /// Every branch's value at search angle `t`.
+    pub(crate) fn values(&self, goal: &Goal, t: f64) -> [Value; 4] {
+        let position = self.position(goal, Turn::of(t));
+        position.map(|(turns, margin)| {
+            let mut v = self.h[4];
+            for k in (0..4).rev() {
+                v = rotate(&self.h[k], turns[k], &v);
+            }
+            Value {
+                error: v.dot(&goal.last_axis) - self.wrist_cosine,
+                margin,
+            }
+        })
+    }
+
+    /// All six angles of `branch` at search angle `t` (the wrist pair from the remaining
+    /// rotation).
+    pub(crate) fn angles(&self, goal: &Goal, t: f64, branch: usize) -> [Turn; 6] {
+        let (turns, _) = self.position(goal, Turn::of(t))[branch];
+        // M = (R₀R₁R₂R₃)ᵀ·rotation = R₄R₅.
+        let mut m = goal.rotation;
+        for (k, turn) in turns.iter().enumerate() {
+            let back = turn.negated();
+            for col in 0..3 {
+                let column: Vector3<f64> = m.column(col).into();
+                m.set_column(col, &rotate(&self.h[k], back, &column));
+            }
+        }
+        let (h4, h5) = (&self.h[4], &self.h[5]);
+        let t4 = turn_onto(h4, h5, &(m * h5));
+        // R₅ = R₄ᵀ·M: turn a vector across h₅ onto its image.
+        let across = {
+            let u = h4 - h5 * h5.dot(h4);
+            if u.norm_squared() > 1e-12 {
+                u
+            } else {
+                h5.cross(&Vector3::x()) + h5.cross(&Vector3::y())
+            }
+        };
+        let image = rotate(h4, t4.negated(), &(m * across));
+        let t5 = turn_onto(h5, &across, &image);
+        [turns[0], turns[1], turns[2], turns[3], t4, t5]
+    }
+}
