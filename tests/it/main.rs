@@ -6,6 +6,7 @@ mod ik;
 mod ik_cases;
 mod robots;
 mod schema;
+mod search;
 mod seed;
 mod snapshots;
 mod subproblems;

@@ -119,3 +119,6 @@ pub fn offset_wrist<const CAP: usize>(
         }
     });
 }
+
+#[cfg(test)]
+mod tests;

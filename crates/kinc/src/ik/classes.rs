@@ -54,6 +54,13 @@ pub enum Class {
     /// A spatial three-joint arm placing its tip (position task), as the first three joints of
     /// a spherical-wrist arm place the wrist centre.
     Position(Placement),
+    /// A 6R arm whose last two axes meet, with two intersecting position axes but no closed
+    /// form (an offset wrist: FANUC CRX, xArm 6, Rokae xMate): solved by a complete
+    /// one-dimensional search over one joint (`reversed`: the chain taken from its tip).
+    OffsetWrist {
+        /// Whether the chain is solved from its tip (its first two axes meet).
+        reversed: bool,
+    },
 }
 
 impl Class {
@@ -76,6 +83,8 @@ impl Class {
             Class::PanPitch { roll: false } => "pan-pitch".into(),
             Class::PanPitch { roll: true } => "pan-pitch-roll".into(),
             Class::Position(p) => format!("position/{}", placement(p)),
+            Class::OffsetWrist { reversed: false } => "search/offset-wrist".into(),
+            Class::OffsetWrist { reversed: true } => "search/offset-wrist/reversed".into(),
         }
     }
 }

@@ -34,6 +34,7 @@ pub mod exec;
 pub mod geometry;
 pub mod plan;
 pub mod run;
+mod search;
 pub mod solver;
 
 pub use classes::{Class, Placement};
@@ -44,7 +45,9 @@ use crate::chain::{Chain, MotionKind};
 use crate::tolerance;
 use classes::{Builder, Geometry};
 use geometry::ZeroPose;
+use kinc_runtime::__private::search::OffsetWrist;
 use kinc_runtime::ik::Task;
+use search::offset_wrist;
 use nalgebra::Vector3;
 
 /// The outcome of analysing a chain for inverse kinematics.
@@ -63,6 +66,8 @@ pub struct Analysis {
     pub free: Option<usize>,
     /// The closed-form plan.
     pub plan: Option<Plan>,
+    /// The search solver's constant table (search classes).
+    pub search: Option<OffsetWrist>,
     /// Why there is no closed form (numeric chains).
     pub reason: Option<String>,
 }
@@ -88,7 +93,7 @@ impl Analysis {
                     "no two consecutive axes of this 3-DOF spatial chain are parallel or intersect: kinc knows no closed form for its position".into(),
                 )
             }),
-            6 => six(chain, &zero, None).unwrap_or_else(|| {
+            6 => six(chain, &zero, None).or_else(|| offset_wrist(chain, &zero)).unwrap_or_else(|| {
                 Analysis::unsolved(
                     chain,
                     &zero,
@@ -152,6 +157,7 @@ impl Analysis {
             deviation: 0.0,
             free,
             plan: None,
+            search: None,
             reason: Some(reason),
         }
     }
@@ -165,10 +171,12 @@ impl Analysis {
         }
     }
 
-    /// `closed-form` or `numeric`.
+    /// `closed-form`, `search` or `numeric`.
     pub fn method(&self) -> &'static str {
         if self.plan.is_some() {
             "closed-form"
+        } else if self.search.is_some() {
+            "search"
         } else {
             "numeric"
         }
@@ -330,6 +338,7 @@ fn planar(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         deviation,
         free: None,
         plan: Some(plan),
+        search: None,
         reason: None,
     })
 }
@@ -406,6 +415,7 @@ fn scara(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         deviation,
         free: None,
         plan: Some(plan),
+        search: None,
         reason: None,
     })
 }
@@ -492,6 +502,7 @@ fn three(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         deviation,
         free: None,
         plan: Some(plan),
+        search: None,
         reason: None,
     })
 }
@@ -544,6 +555,7 @@ fn pan_pitch(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         deviation,
         free: None,
         plan: Some(plan),
+        search: None,
         reason: None,
     })
 }
@@ -772,6 +784,7 @@ fn six(chain: &Chain, zero: &ZeroPose, free: Option<usize>) -> Option<Analysis> 
                 deviation,
                 free,
                 plan: Some(plan),
+                search: None,
                 reason: None,
             });
         }

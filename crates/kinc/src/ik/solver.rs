@@ -96,15 +96,24 @@ impl<'a> Solver<'a> {
         };
         let target_matrix = target.to_matrix();
         let mut out = Collect::<N>(Vec::new());
-        match &self.analysis.plan {
-            Some(plan) => {
+        match (&self.analysis.plan, &self.analysis.search) {
+            (None, Some(table)) => {
+                let mut found = kinc_runtime::__private::Candidates::<6, 64>::new();
+                kinc_runtime::__private::search::offset_wrist(table, &target_matrix, &mut found);
+                let mut raw = kinc_runtime::__private::Candidates::<N, 64>::new();
+                for (q, sin, cos, singular) in found.iter() {
+                    raw.push(array(q), array(sin), array(cos), singular);
+                }
+                kinc_runtime::__private::finish(&raw, &target_matrix, &exact, &mut out);
+            }
+            (Some(plan), _) => {
                 let mut raw = kinc_runtime::__private::Candidates::<N, 64>::new();
                 for c in plan.run(target, free.unwrap_or(0.0)) {
                     raw.push(array(&c.q), array(&c.sin), array(&c.cos), c.singular);
                 }
                 kinc_runtime::__private::finish(&raw, &target_matrix, &exact, &mut out);
             }
-            None => {
+            (None, None) => {
                 let seeds: [[f64; N]; NUMERIC_SEEDS] =
                     kinc_runtime::__private::seeds(&lower, &upper, &revolute);
                 kinc_runtime::__private::numeric::<N, NUMERIC_SEEDS, _, _>(

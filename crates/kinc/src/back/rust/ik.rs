@@ -15,6 +15,7 @@ use crate::chain::Chain;
 use crate::ik::Analysis;
 use crate::ik::geometry::ZeroPose;
 use crate::ik::plan::{Plan, ScalarExpr, Step, VecExpr};
+use kinc_runtime::__private::search::{OffsetWrist, Search};
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 use std::cell::{Cell, RefCell};
@@ -69,6 +70,28 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                 /// checks, refinement and limits that `ik` applies.
                 pub fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
                     #body
+                }
+            };
+            let solve = quote! {
+                let mut raw = #rt::__private::Candidates::<#n, #raw>::new();
+                Self::ik_candidates(target, free, &mut raw);
+                let mut out = #rt::ik::Solutions::new();
+                #rt::__private::finish(&raw, target, &exact, &mut out);
+                out
+            };
+            (raw, solve, candidates)
+        }
+        None if analysis.search.is_some() => {
+            let table = analysis.search.as_ref().map(search_table);
+            let raw = Literal::usize_unsuffixed(SEARCH_CAPACITY);
+            let candidates = quote! {
+                /// The search solver's constant table: the idealized geometry it solves.
+                pub const SEARCH: #rt::__private::search::OffsetWrist = #table;
+
+                /// The search's candidates for `target`, from the ideal geometry, before the
+                /// checks, refinement and limits that `ik` applies.
+                pub fn ik_candidates(target: &[[f64; 4]; 4], _free: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
+                    #rt::__private::search::offset_wrist(&Self::SEARCH, target, out);
                 }
             };
             let solve = quote! {
@@ -135,7 +158,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
     let inherent = quote! {
         #[doc = #class_doc]
         pub const IK_CLASS: &'static str = #class;
-        /// `closed-form` or `numeric`.
+        /// `closed-form`, `search` or `numeric`.
         pub const IK_METHOD: &'static str = #method;
         /// The axis relations that decided the IK class (empty for numeric chains).
         pub const IK_RELATIONS: &'static str = #relations;
@@ -189,7 +212,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
 
         #candidates
     };
-    let candidates_impl = if analysis.plan.is_some() {
+    let candidates_impl = if analysis.plan.is_some() || analysis.search.is_some() {
         quote! {
             fn candidates(target: &[[f64; 4]; 4], free: f64, out: &mut dyn #rt::ik::Sink<#n>) {
                 let mut raw = #rt::__private::Candidates::<#n, #capacity>::new();
@@ -219,6 +242,45 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
     IkItems {
         inherent,
         trait_impl,
+    }
+}
+
+/// Candidates the search solver may return (a 6R has at most 16 solutions; near-duplicates
+/// and spurious near-roots take the rest).
+const SEARCH_CAPACITY: usize = 32;
+
+/// The search solver's constant table as a Rust expression.
+fn search_table(table: &OffsetWrist) -> TokenStream {
+    let v = |a: &[f64; 3]| {
+        let [x, y, z] = a.map(float);
+        quote!([#x, #y, #z])
+    };
+    let h = table.poe.h.iter().map(v);
+    let p = table.poe.p.iter().map(v);
+    let r = table.poe.tip_rotation.iter().map(v);
+    let (wrist, shoulder) = (v(&table.wrist), v(&table.shoulder));
+    let search = match table.search {
+        Search::First => quote!(First),
+        Search::Fourth => quote!(Fourth),
+    };
+    let invert = table.invert_target;
+    let outputs = table.outputs.iter().map(|(variable, sign)| {
+        let (variable, sign) = (Literal::usize_unsuffixed(*variable), float(*sign));
+        quote!((#variable, #sign))
+    });
+    quote! {
+        ::kinc_runtime::__private::search::OffsetWrist {
+            poe: ::kinc_runtime::poe::Poe6 {
+                h: [#(#h),*],
+                p: [#(#p),*],
+                tip_rotation: [#(#r),*],
+            },
+            wrist: #wrist,
+            shoulder: #shoulder,
+            search: ::kinc_runtime::__private::search::Search::#search,
+            invert_target: #invert,
+            outputs: [#(#outputs),*],
+        }
     }
 }
 
