@@ -171,7 +171,13 @@ impl Geometry {
         let rhs = 0.5 * (p.norm_squared() + q.norm_squared() - d2) - q.dot(h3) * kp;
         let r = math::sqrt(big_a * big_a + big_b * big_b);
         let (phi, cosine) = if r > f64::MIN_POSITIVE {
-            (Turn { c: big_a / r, s: big_b / r }, rhs / r)
+            (
+                Turn {
+                    c: big_a / r,
+                    s: big_b / r,
+                },
+                rhs / r,
+            )
         } else {
             (Turn::ZERO, 2.0)
         };

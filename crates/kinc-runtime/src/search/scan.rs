@@ -12,7 +12,7 @@ pub(crate) const SAMPLES: usize = 256;
 pub(crate) const BRANCHES: usize = 4;
 
 /// Bracket width at which refinement stops (rad).
-const WIDTH: f64 = 1e-13;
+const WIDTH: f64 = 1e-12;
 
 /// A minimum of `|error|` this small without a sign change is reported as a (double) root;
 /// refinement on the exact model decides.
@@ -50,7 +50,15 @@ where
                     } else {
                         let prev = grid[(k + SAMPLES - 1) % SAMPLES][b];
                         if prev.margin >= 0.0 && dips(prev.error, u.error, v.error) {
-                            tangent(f, b, lo - step, lo, hi, [prev.error, u.error, v.error], found);
+                            tangent(
+                                f,
+                                b,
+                                lo - step,
+                                lo,
+                                hi,
+                                [prev.error, u.error, v.error],
+                                found,
+                            );
                         }
                     }
                 }
@@ -87,7 +95,7 @@ where
             t = 0.5 * (lo + hi);
         }
         let ft = f(t)[b].error;
-        if ft == 0.0 {
+        if ft.abs() <= 1e-16 {
             return t;
         }
         if crosses(ft, flo) {
@@ -111,20 +119,47 @@ where
 
 /// Between a sample `inside` a branch's domain and one outside: locate the boundary, and
 /// bracket a root between `inside` and it.
-fn boundary<F>(f: &F, b: usize, inside: f64, outside: f64, e: f64, found: &mut impl FnMut(f64, usize, bool))
-where
+fn boundary<F>(
+    f: &F,
+    b: usize,
+    inside: f64,
+    outside: f64,
+    e: f64,
+    found: &mut impl FnMut(f64, usize, bool),
+) where
     F: Fn(f64) -> [Value; BRANCHES],
 {
+    // The margin crosses zero linearly at the boundary: regula falsi (Illinois) on it.
     let (mut a, mut z) = (inside, outside);
-    let mut edge = Value { error: e, margin: 0.0 };
+    let mut edge = Value {
+        error: e,
+        margin: f(a)[b].margin,
+    };
+    let mut outer = f(z)[b].margin;
+    let mut side = 0i8;
     for _ in 0..BOUNDARY_STEPS {
-        let m = 0.5 * (a + z);
+        if (z - a).abs() <= WIDTH {
+            break;
+        }
+        let mut m = (a * outer - z * edge.margin) / (outer - edge.margin);
+        if !m.is_finite() || (m - a) * (m - z) >= 0.0 {
+            m = 0.5 * (a + z);
+        }
         let v = f(m)[b];
         if v.margin >= 0.0 {
             a = m;
             edge = v;
+            if side == 1 {
+                outer *= 0.5;
+            }
+            side = 1;
         } else {
             z = m;
+            outer = v.margin;
+            if side == -1 {
+                edge.margin *= 0.5;
+            }
+            side = -1;
         }
     }
     if crosses(e, edge.error) {
@@ -153,11 +188,6 @@ fn tangent<F>(
         return;
     }
     let vertex = (t1 + 0.5 * h * (e[0] - e[2]) / curvature).clamp(t0, t2);
-    let predicted = e[1] - (e[0] - e[2]) * (e[0] - e[2]) / (8.0 * curvature);
-    // Only a dip that the parabola takes near zero is worth an evaluation.
-    if predicted.abs() > 0.1 * e[1].abs() && predicted.abs() > TANGENT {
-        return;
-    }
     let v = f(vertex)[b];
     if v.margin < 0.0 {
         return;

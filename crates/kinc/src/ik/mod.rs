@@ -47,8 +47,8 @@ use classes::{Builder, Geometry};
 use geometry::ZeroPose;
 use kinc_runtime::__private::search::OffsetWrist;
 use kinc_runtime::ik::Task;
-use search::offset_wrist;
 use nalgebra::Vector3;
+use search::offset_wrist;
 
 /// The outcome of analysing a chain for inverse kinematics.
 #[derive(Debug, Clone)]
