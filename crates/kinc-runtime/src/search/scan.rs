@@ -38,6 +38,10 @@ where
     for (k, g) in grid.iter_mut().enumerate() {
         *g = f(at(k));
     }
+    #[expect(
+        clippy::needless_range_loop,
+        reason = "each branch reads several neighbouring grid rows"
+    )]
     for b in 0..BRANCHES {
         for k in 0..SAMPLES {
             let next = (k + 1) % SAMPLES;
