@@ -7,6 +7,7 @@ mod ik_cases;
 mod request;
 mod robots;
 mod schema;
+mod search;
 mod seed;
 mod singular_bands;
 mod snapshots;
