@@ -16,6 +16,13 @@
 #[cfg(not(any(feature = "std", feature = "libm")))]
 compile_error!("kinc-runtime needs the `std` feature or the `libm` feature for its math");
 
+/// Which library the functions come from in this build: `"std"` or `"libm"`.
+///
+/// ```
+/// assert_eq!(kinc_runtime::math::LIBRARY, "std");
+/// ```
+pub const LIBRARY: &str = if cfg!(feature = "std") { "std" } else { "libm" };
+
 macro_rules! unary {
     ($($(#[$doc:meta])* $name:ident => $libm:ident;)*) => {$(
         $(#[$doc])*

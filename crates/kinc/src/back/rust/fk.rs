@@ -189,9 +189,9 @@ fn trig_arguments(
             format_ident!("c{}", g.variable + 1),
         );
         statements.push(match (g.sin, g.cos) {
-            (true, true) => quote!(let (#s, #c) = q[#i].sin_cos();),
-            (true, false) => quote!(let #s = q[#i].sin();),
-            _ => quote!(let #c = q[#i].cos();),
+            (true, true) => quote!(let (#s, #c) = ::kinc_runtime::math::sin_cos(q[#i]);),
+            (true, false) => quote!(let #s = ::kinc_runtime::math::sin(q[#i]);),
+            _ => quote!(let #c = ::kinc_runtime::math::cos(q[#i]);),
         });
         if g.sin {
             sines[g.variable] = quote!(#s);
@@ -298,7 +298,8 @@ struct Emitter<'a> {
 }
 
 impl Emitter<'_> {
-    /// `let (sK, cK) = angle.sin_cos();` (or only the half that is used).
+    /// `let (sK, cK) = ::kinc_runtime::math::sin_cos(angle);` (or only the half that is used):
+    /// math through the runtime, which takes it from `std` or `libm`.
     fn sin_cos(&mut self, slot: u32, live: &[bool]) {
         let angle = self.dag.angles()[slot as usize];
         let find = |want: fn(u32) -> Node| {
@@ -329,9 +330,11 @@ impl Emitter<'_> {
         } else {
             let argument = self.angle(angle.variable, angle.scale, angle.offset);
             match (sin, cos) {
-                (Some(_), Some(_)) => quote!(let (#s, #c) = #argument.sin_cos();),
-                (Some(_), None) => quote!(let #s = #argument.sin();),
-                (None, _) => quote!(let #c = #argument.cos();),
+                (Some(_), Some(_)) => {
+                    quote!(let (#s, #c) = ::kinc_runtime::math::sin_cos(#argument);)
+                }
+                (Some(_), None) => quote!(let #s = ::kinc_runtime::math::sin(#argument);),
+                (None, _) => quote!(let #c = ::kinc_runtime::math::cos(#argument);),
             }
         };
         self.statements.push(statement);

@@ -170,18 +170,18 @@ pub(crate) fn mul(a: Sym, b: Sym) -> Sym {
     }
 }
 
-/// `√a`.
+/// `√a`, through the runtime's `math` (`f64::sqrt` needs `std`).
 pub(crate) fn sqrt(a: Sym) -> Sym {
     match a.constant() {
         Some(x) => Sym::Const(x.sqrt()),
         None => {
-            let r = a.receiver();
-            Sym::call(quote!(#r.sqrt()))
+            let a = a.tokens();
+            Sym::call(quote!(::kinc_runtime::math::sqrt(#a)))
         }
     }
 }
 
-/// `|a|`.
+/// `|a|` (`f64::abs` is in `core`).
 pub(crate) fn abs(a: Sym) -> Sym {
     match a {
         Sym::Const(x) => Sym::Const(x.abs()),

@@ -14,7 +14,7 @@
 //! let code = kinc::back::rust::generate(&model, "robots/planar_2r.yaml", &chains);
 //! assert!(code.starts_with("// @generated"));
 //! assert!(code.contains("pub struct Planar2r;"));
-//! assert!(code.contains("let (s1, c1) = q[0].sin_cos();"));
+//! assert!(code.contains("let (s1, c1) = ::kinc_runtime::math::sin_cos(q[0]);"));
 //! ```
 
 mod fk;
