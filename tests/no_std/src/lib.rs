@@ -19,7 +19,7 @@
 
 #![no_std]
 
-use kinc_runtime::{InverseKinematics, Kinematics};
+use kinc_runtime::InverseKinematics;
 
 /// The generated UR5e kinematics (`robots/ur5e.yaml`).
 #[allow(missing_docs)]
