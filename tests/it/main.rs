@@ -1,7 +1,9 @@
 //! kinc's integration tests, compiled as one test binary.
 mod classes;
+mod compiles;
 mod corpus;
 mod generated;
+mod hostile;
 mod ik;
 mod ik_cases;
 mod robots;

@@ -50,6 +50,7 @@
 //! ```
 
 use kinc::compile::{ChainRequest, Selection};
+use kinc::escape;
 use kinc::front::xacro;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -162,17 +163,13 @@ impl Config {
                 .map(PathBuf::from)
                 .ok_or(Error::NoOutDir)?,
         };
+        let stems = self.output_stems()?;
         let mut written = Vec::new();
-        for entry in &self.robots {
+        for (entry, stem) in self.robots.iter().zip(stems) {
             if !self.quiet {
-                println!("cargo:rerun-if-changed={}", entry.path.display());
+                println!("cargo:rerun-if-changed={}", directive_path(&entry.path)?);
             }
             let generated = self.generate(entry)?;
-            let stem = entry
-                .path
-                .file_stem()
-                .and_then(|s| s.to_str())
-                .unwrap_or("robot");
             let target = out_dir.join(format!("{stem}.rs"));
             // Leave an unchanged file alone so dependants are not rebuilt.
             if std::fs::read_to_string(&target).ok().as_deref() != Some(generated.code.as_str()) {
@@ -196,9 +193,48 @@ impl Config {
         Ok(written)
     }
 
+    /// The output file stem of each robot entry (`ur5e` for `robots/ur5e.yaml`), checked to be
+    /// text and distinct: two robot files with one stem would write one file.
+    fn output_stems(&self) -> Result<Vec<&str>, Error> {
+        let mut stems: Vec<&str> = Vec::new();
+        for (i, entry) in self.robots.iter().enumerate() {
+            let stem = entry
+                .path
+                .file_stem()
+                .and_then(|s| s.to_str())
+                .filter(|s| !s.is_empty())
+                .ok_or_else(|| Error::Config {
+                    message: format!(
+                        "robot file `{}` has no file name in UTF-8 to name its output after",
+                        shown(&entry.path)
+                    ),
+                })?;
+            if let Some(first) = stems.iter().position(|s| *s == stem) {
+                return Err(Error::Config {
+                    message: format!(
+                        "robot files `{}` and `{}` would both be generated into `{}.rs`: rename one",
+                        shown(&self.robots[first].path),
+                        shown(&self.robots[i].path),
+                        escape::line(stem)
+                    ),
+                });
+            }
+            stems.push(stem);
+        }
+        Ok(stems)
+    }
+
+    /// Prints one `cargo:warning` line: escaped, so that a name with a newline cannot add a
+    /// directive of its own.
+    fn warn(&self, message: &str) {
+        if !self.quiet {
+            println!("{}", warning_directive(message));
+        }
+    }
+
     /// The generated module for one robot entry.
     fn generate(&self, entry: &RobotEntry) -> Result<kinc::Generated, Error> {
-        let shown = entry.path.display().to_string();
+        let source = entry.path.display().to_string();
         let is_xacro = entry
             .path
             .extension()
@@ -208,17 +244,15 @@ impl Config {
             if !self.quiet {
                 // The top-level file has its line already.
                 for file in expansion.files.iter().skip(1) {
-                    println!("cargo:rerun-if-changed={}", file.display());
+                    println!("cargo:rerun-if-changed={}", directive_path(file)?);
                 }
             }
             expansion.load()
         } else {
             kinc::front::load(&entry.path)
         };
-        if !self.quiet {
-            for d in loaded.diagnostics.iter().filter(|d| !d.is_error()) {
-                println!("cargo:warning={shown}: {d}");
-            }
+        for d in loaded.diagnostics.iter().filter(|d| !d.is_error()) {
+            self.warn(&format!("{source}: {d}"));
         }
         let model = match &loaded.model {
             Some(model) if !loaded.has_errors() => model,
@@ -229,11 +263,41 @@ impl Config {
                 });
             }
         };
-        kinc::generate(model, &shown, &entry.chains).map_err(|e| Error::Chain {
-            path: entry.path.clone(),
-            message: e.to_string(),
-        })
+        let generated =
+            kinc::generate(model, &source, &entry.chains).map_err(|e| Error::Chain {
+                path: entry.path.clone(),
+                message: e.to_string(),
+            })?;
+        for renamed in generated.chains.iter().filter_map(|c| c.renamed.as_ref()) {
+            self.warn(&format!("{source}: {renamed}"));
+        }
+        Ok(generated)
     }
+}
+
+/// The `cargo:warning` line for `message`, on one line whatever the message holds.
+fn warning_directive(message: &str) -> String {
+    format!("cargo:warning={}", escape::line(message))
+}
+
+/// A path for a `cargo:rerun-if-changed` line: refused when it holds a line break or another
+/// control character, which would end the directive and start another.
+fn directive_path(path: &Path) -> Result<String, Error> {
+    let text = path.display().to_string();
+    if text.chars().any(char::is_control) {
+        return Err(Error::Config {
+            message: format!(
+                "path `{}` holds a control character: cargo cannot watch it",
+                escape::line(&text)
+            ),
+        });
+    }
+    Ok(text)
+}
+
+/// A path as an error message shows it (control and bidi characters escaped).
+fn shown(path: &Path) -> String {
+    escape::line(&path.display().to_string()).into_owned()
 }
 
 /// One generated file: where it was written and the chain types it holds.
@@ -272,6 +336,12 @@ pub enum Error {
         /// What is wrong with the chain.
         message: String,
     },
+    /// The configuration cannot be built as given: two robot files with one output file
+    /// name, a path cargo cannot watch.
+    Config {
+        /// What is wrong, and what to change.
+        message: String,
+    },
     /// Neither `out_dir` nor `$OUT_DIR` is set.
     NoOutDir,
     /// A generated file could not be written.
@@ -290,15 +360,16 @@ impl fmt::Display for Error {
                 write!(
                     f,
                     "robot file `{}` has errors:\n\n{diagnostics}",
-                    path.display()
+                    shown(path)
                 )
             }
-            Error::Chain { path, message } => write!(f, "{}: {message}", path.display()),
+            Error::Chain { path, message } => write!(f, "{}: {message}", shown(path)),
+            Error::Config { message } => write!(f, "{message}"),
             Error::NoOutDir => write!(
                 f,
                 "OUT_DIR is not set; call Config::out_dir outside build scripts"
             ),
-            Error::Io { path, source } => write!(f, "cannot write `{}`: {source}", path.display()),
+            Error::Io { path, source } => write!(f, "cannot write `{}`: {source}", shown(path)),
         }
     }
 }
@@ -418,5 +489,67 @@ mod tests {
             err.to_string().contains("no link or frame named `nowhere`"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn a_warning_is_one_directive() {
+        let line = warning_directive("joint `j\ncargo:rustc-cfg=injected\r\u{1b}[2J`");
+        assert_eq!(line.lines().count(), 1, "{line}");
+        assert_eq!(
+            line,
+            "cargo:warning=joint `j\\ncargo:rustc-cfg=injected\\r\\u{1b}[2J`"
+        );
+        let path = Path::new("robots/arm\ncargo:rustc-cfg=injected.yaml");
+        assert!(matches!(directive_path(path), Err(Error::Config { .. })));
+    }
+
+    #[test]
+    fn bad_type_names_are_errors() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml");
+        for name in ["my arm", "", "Self", "self", "fn", "Option", "Some", "f64", "2Arms"] {
+            let err = Config::new()
+                .chain(robot, "base", "link2", name)
+                .out_dir(dir.path())
+                .quiet()
+                .compile()
+                .expect_err(name);
+            assert!(
+                err.to_string().contains(&format!("type name `{name}`")),
+                "{name}: {err}"
+            );
+        }
+        let err = Config::new()
+            .chain(robot, "base", "link2", "Arm")
+            .chain(robot, "base", "link1", "Arm")
+            .out_dir(dir.path())
+            .quiet()
+            .compile()
+            .expect_err("one type name twice");
+        assert!(err.to_string().contains("two chains are named `Arm`"), "{err}");
+    }
+
+    #[test]
+    fn two_robot_files_with_one_stem_are_an_error() {
+        let dir = tempfile::tempdir().expect("temp dir");
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../robots/planar_2r.yaml"
+        ))
+        .expect("read");
+        for sub in ["a", "b"] {
+            std::fs::create_dir_all(dir.path().join(sub)).expect("dir");
+            std::fs::write(dir.path().join(sub).join("arm.yaml"), &text).expect("write");
+        }
+        let err = Config::new()
+            .robot(dir.path().join("a/arm.yaml"))
+            .robot(dir.path().join("b/arm.yaml"))
+            .out_dir(dir.path())
+            .quiet()
+            .compile()
+            .expect_err("one output file for two robots");
+        assert!(err.to_string().contains("would both be generated into `arm.rs`"), "{err}");
+        // Nothing was written.
+        assert!(!dir.path().join("arm.rs").exists());
     }
 }

@@ -36,16 +36,14 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     };
     let generated = kinc::generate(&model, &a.chains.file.display().to_string(), &selection)
         .map_err(|e| match e {
-            SelectionError::TypeName { name } => {
-                Failure::Usage(format!("--name `{name}` is not a Rust type name"))
-            }
+            SelectionError::TypeName { .. } => Failure::Usage(format!("--name: {e}")),
             e => Failure::Usage(e.to_string()),
         })?;
+    for renamed in generated.chains.iter().filter_map(|c| c.renamed.as_ref()) {
+        eprintln!("warning: {renamed}");
+    }
     match &a.output {
         Some(path) => args::write(path, &generated.code),
-        None => {
-            say_raw!("{}", generated.code);
-            Ok(())
-        }
+        None => crate::emit_document(&generated.code),
     }
 }

@@ -108,7 +108,7 @@ fn main() -> ExitCode {
         Err(Failure::Reported) => ExitCode::from(1),
         Err(Failure::Closed) => ExitCode::SUCCESS,
         Err(Failure::Usage(message)) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", kinc::escape::lines(&message));
             ExitCode::from(2)
         }
     }
@@ -125,18 +125,21 @@ enum Failure {
     Closed,
 }
 
-/// Writes command output to standard output.
+/// Writes command output to standard output, control and bidi characters from robot files
+/// shown escaped ([`kinc::escape::lines`]) so that they cannot drive the terminal.
 fn emit(args: std::fmt::Arguments<'_>, newline: bool) -> Result<(), Failure> {
+    let text = args.to_string();
+    let mut text = kinc::escape::lines(&text).into_owned();
+    if newline {
+        text.push('\n');
+    }
+    emit_document(&text)
+}
+
+/// Writes a document (generated code, an expanded URDF) to standard output as it is.
+fn emit_document(text: &str) -> Result<(), Failure> {
     use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    let written = out.write_fmt(args).and_then(|()| {
-        if newline {
-            out.write_all(b"\n")
-        } else {
-            Ok(())
-        }
-    });
-    match written {
+    match std::io::stdout().lock().write_all(text.as_bytes()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(Failure::Closed),
         Err(e) => {

@@ -90,10 +90,7 @@ pub fn expand(file: &Path) -> Result<(), Failure> {
         eprint!("{rendered}");
     }
     match &expansion.urdf {
-        Some(urdf) if !expansion.has_errors() => {
-            say_raw!("{urdf}");
-            Ok(())
-        }
+        Some(urdf) if !expansion.has_errors() => crate::emit_document(urdf),
         _ => Err(Failure::Reported),
     }
 }

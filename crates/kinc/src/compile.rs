@@ -23,6 +23,7 @@
 //! ```
 
 use crate::chain::{Chain, ChainError};
+use crate::ident::{self, TypeNameError, type_name};
 use crate::ik::{Analysis, Solver};
 use crate::model::Model;
 
@@ -107,14 +108,16 @@ pub enum SelectionError {
         /// What is wrong with it.
         error: ChainError,
     },
-    /// A type name is not a Rust type name ([`is_type_name`]).
-    #[error("`{name}` is not a Rust type name")]
+    /// A type name given is not one a generated type can take ([`ident::check_type_name`]).
+    #[error("type name `{}` {error}", crate::escape::line(name))]
     TypeName {
         /// The name asked for.
         name: String,
+        /// What is wrong with it.
+        error: TypeNameError,
     },
     /// Two chains would get the same type name.
-    #[error("two chains are named `{name}`")]
+    #[error("two chains are named `{}`", crate::escape::line(name))]
     DuplicateName {
         /// The name given twice.
         name: String,
@@ -130,18 +133,27 @@ pub fn named_chains(model: &Model) -> Vec<NamedChain> {
     let mut named: Vec<NamedChain> = Vec::new();
     for chain in model.principal_chains() {
         let is_default = default.is_some_and(|d| d.base == chain.base && d.tip == chain.tip);
-        let mut name =
+        let derived =
             if is_default || (default.is_none() && named.is_empty() && model.leaves().len() == 1) {
                 robot.clone()
             } else {
-                format!("{robot}{}", type_name(&chain.tip))
+                type_name(&format!("{robot}{}", type_name(&chain.tip)))
             };
+        let mut name = derived.clone();
         while named.iter().any(|n| n.type_name == name) {
             name.push('_');
         }
+        let renamed = (name != derived).then(|| {
+            format!(
+                "chain `{}` -> `{}` is named `{name}`: `{derived}` is taken by another chain",
+                crate::escape::line(&chain.base),
+                crate::escape::line(&chain.tip)
+            )
+        });
         named.push(NamedChain {
             compiled: CompiledChain::new(chain),
             type_name: name,
+            renamed,
         });
     }
     named
@@ -158,19 +170,23 @@ pub fn select(model: &Model, selection: &Selection) -> Result<Vec<NamedChain>, S
         let chain = model
             .chain(&request.base, &request.tip)
             .map_err(|error| SelectionError::Chain { error })?;
-        let type_name = request
-            .type_name
-            .clone()
-            .unwrap_or_else(|| format!("{}{}", type_name(model.name()), type_name(&chain.tip)));
-        if !is_type_name(&type_name) {
-            return Err(SelectionError::TypeName { name: type_name });
-        }
+        let type_name = match &request.type_name {
+            Some(name) => {
+                ident::check_type_name(name).map_err(|error| SelectionError::TypeName {
+                    name: name.clone(),
+                    error,
+                })?;
+                name.clone()
+            }
+            None => type_name(&format!("{}{}", type_name(model.name()), type_name(&chain.tip))),
+        };
         if named.iter().any(|n| n.type_name == type_name) {
             return Err(SelectionError::DuplicateName { name: type_name });
         }
         named.push(NamedChain {
             compiled: CompiledChain::new(chain),
             type_name,
+            renamed: None,
         });
     }
     Ok(named)
@@ -183,43 +199,7 @@ pub struct NamedChain {
     pub compiled: CompiledChain,
     /// The generated type's name (UpperCamelCase).
     pub type_name: String,
-}
-
-/// An UpperCamelCase Rust type name for any text: separators dropped, each word capitalised,
-/// and a `Robot` prefix when the text would start with a digit.
-///
-/// ```
-/// assert_eq!(kinc::compile::type_name("ur5e"), "Ur5e");
-/// assert_eq!(kinc::compile::type_name("kr6_r900"), "Kr6R900");
-/// assert_eq!(kinc::compile::type_name("left-eye camera"), "LeftEyeCamera");
-/// ```
-pub fn type_name(text: &str) -> String {
-    let mut out = String::new();
-    for word in text
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-    {
-        let mut chars = word.chars();
-        if let Some(first) = chars.next() {
-            out.push(first.to_ascii_uppercase());
-            out.extend(chars);
-        }
-    }
-    if out.is_empty() || out.starts_with(|c: char| c.is_ascii_digit()) {
-        out.insert_str(0, "Robot");
-    }
-    out
-}
-
-/// Whether `name` can be a generated type's name: an ASCII letter, then letters, digits and
-/// underscores.
-///
-/// ```
-/// assert!(kinc::compile::is_type_name("LeftArm_2"));
-/// assert!(!kinc::compile::is_type_name("2Arms") && !kinc::compile::is_type_name("left arm"));
-/// ```
-pub fn is_type_name(name: &str) -> bool {
-    let mut chars = name.chars();
-    chars.next().is_some_and(|c| c.is_ascii_alphabetic())
-        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    /// Why the type name differs from the one derived from the robot and the tip, when it
+    /// does (another chain has it): a warning for the drivers to show.
+    pub renamed: Option<String>,
 }

@@ -18,6 +18,7 @@
 //! assert!(text.contains("--> arm.urdf:2:3"));
 //! ```
 
+use crate::escape;
 use std::fmt;
 use std::ops::Range;
 use std::sync::Arc;
@@ -381,13 +382,15 @@ impl fmt::Display for Diagnostic {
             "{}[{}]: {}",
             self.severity.as_str(),
             self.code,
-            self.message
+            escape::line(&self.message)
         )?;
         match (&self.file, self.span.is_known()) {
             (Some(file), true) => write!(
                 f,
                 " ({}, line {}, column {})",
-                file.path, self.span.line, self.span.column
+                escape::line(&file.path),
+                self.span.line,
+                self.span.column
             )?,
             (None, true) => write!(f, " (line {}, column {})", self.span.line, self.span.column)?,
             _ => {}
@@ -418,26 +421,30 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> Str
             Severity::Error => Level::ERROR,
             Severity::Warning => Level::WARNING,
         };
-        let mut group = Group::with_title(level.primary_title(&d.message).id(d.code.as_str()));
+        // Names in messages and the source itself may hold control or bidi characters: shown
+        // escaped, or (in the excerpt, whose byte spans must hold) as `?`.
+        let message = escape::line(&d.message);
+        let mut group = Group::with_title(level.primary_title(&*message).id(d.code.as_str()));
         let file = d.file.as_deref().unwrap_or(file);
+        let path = escape::line(&file.path);
         if d.span.is_known() {
             let mut annotation = AnnotationKind::Primary.span(d.span.range());
             if let Some(label) = &d.label {
-                annotation = annotation.label(label.as_str());
+                annotation = annotation.label(escape::line(label));
             }
             group = group.element(
-                Snippet::source(file.text.as_str())
-                    .path(file.path.as_str())
+                Snippet::source(escape::excerpt(&file.text))
+                    .path(path)
                     .annotation(annotation),
             );
         } else {
-            group = group.element(annotate_snippets::Origin::path(file.path.as_str()));
+            group = group.element(annotate_snippets::Origin::path(path));
         }
         for note in &d.notes {
-            group = group.element(Level::NOTE.message(note.as_str()));
+            group = group.element(Level::NOTE.message(escape::line(note)));
         }
         if let Some(hint) = &d.hint {
-            group = group.element(Level::HELP.message(hint.as_str()));
+            group = group.element(Level::HELP.message(escape::line(hint)));
         }
         out.push_str(&renderer.render(&[group]));
         out.push_str("\n\n");

@@ -223,6 +223,9 @@ impl Body {
     }
 }
 
+/// The deepest an inlined expression nests before it is bound to a temporary.
+const MAX_INLINE_DEPTH: usize = 16;
+
 /// Emits the live part of `dag` needed for `outputs`: `let` bindings for shared values and
 /// `sin_cos` pairs, single-use values inlined, a comment where each joint's block begins.
 fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Body {
@@ -240,6 +243,7 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Bo
         trig,
         given: Vec::new(),
     };
+    let mut depth = vec![1usize; dag.len()];
     let mut block = None;
     let mut temporaries: u32 = 0;
     let mut emitted_slots: Vec<u32> = Vec::new();
@@ -248,11 +252,23 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Bo
             continue;
         }
         let node = dag.node(id);
+        // How deep the expression would nest if inlined here: past `MAX_INLINE_DEPTH` it is
+        // bound, so that a long chain's sums stay flat for rustc and LLVM.
+        let nested = match node {
+            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                1 + depth[a as usize].max(depth[b as usize])
+            }
+            Node::Neg(a) => 1 + depth[a as usize],
+            Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => 1,
+        };
         let binding = match node {
             Node::Sin(slot) | Node::Cos(slot) => !emitted_slots.contains(&slot),
-            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..) => uses[id as usize] > 1,
+            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..) => {
+                uses[id as usize] > 1 || nested > MAX_INLINE_DEPTH
+            }
             Node::Const(_) | Node::Var(_) => false,
         };
+        depth[id as usize] = if binding { 1 } else { nested };
         if !binding {
             continue;
         }
@@ -260,7 +276,7 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Bo
         if block != Some(node_block) {
             block = Some(node_block);
             if let Some(label) = labels.get(node_block as usize) {
-                emitter.statements.push(quote!(kinc_comment!(#label);));
+                emitter.statements.push(super::comment(label));
             }
         }
         match node {

@@ -44,7 +44,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         Some(f) => format!(
             " The caller gives joint {} (`{}`) as `free`; it is returned unchanged.",
             f + 1,
-            chain.variables[f].name
+            crate::escape::line(&chain.variables[f].name)
         ),
         None => String::new(),
     };
@@ -413,7 +413,7 @@ impl Emitter<'_> {
         // order and registers are known to the steps that read them.
         let rest = || self.steps(index + 1);
         let label = self.describe(step);
-        let comment = quote!(kinc_comment!(#label););
+        let comment = super::comment(&label);
         let mut pre = Vec::new();
         match step {
             Step::Let { reg, value } => {
