@@ -1,5 +1,6 @@
 //! What every fuzz target does with a loaded file: check that the diagnostics are located and
-//! render, and, when a model results, run the later stages on it so that they are fuzzed too.
+//! render, and, when a model results, run the later stages on it so that they are fuzzed too:
+//! the generated code must parse with `syn` into one struct per chain, whatever the names.
 
 use kinc::front::Loaded;
 
@@ -38,5 +39,29 @@ pub fn exercise(loaded: &Loaded) {
         .into_iter()
         .filter(|n| n.compiled.chain.dof() <= MAX_GENERATED_DOF)
         .collect();
-    let _ = kinc::back::rust::generate(model, "fuzz", &named);
+    let code = kinc::back::rust::generate(model, "fuzz", &named);
+    check_generated(&code, named.len());
+}
+
+/// Generated code for any names: no raw control or bidi character, and valid Rust (`syn`)
+/// with one struct per chain, so that no name started an item of its own.
+pub fn check_generated(code: &str, chains: usize) {
+    let raw: Vec<char> = code
+        .chars()
+        .filter(|&c| kinc::escape::is_unsafe(c) && c != '\n')
+        .collect();
+    assert!(raw.is_empty(), "raw {raw:?} in generated code:\n{code}");
+    assert!(!code.contains("compile_error!"), "{code}");
+    let file = syn::parse_file(code).unwrap_or_else(|e| panic!("{e}:\n{code}"));
+    let structs = file
+        .items
+        .iter()
+        .filter(|item| matches!(item, syn::Item::Struct(_)))
+        .count();
+    let functions = file
+        .items
+        .iter()
+        .filter(|item| matches!(item, syn::Item::Fn(_)))
+        .count();
+    assert_eq!((structs, functions), (chains, 0), "{code}");
 }

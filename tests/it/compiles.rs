@@ -71,7 +71,8 @@ chain: {base: left2, tip: right2}
 
 /// Every robot of this test: its module name, file name and text, and the DOF of its chain.
 fn robots() -> Vec<(String, String, String, usize)> {
-    let yaml = |name: &str, text: String, dof| (name.to_string(), format!("{name}.yaml"), text, dof);
+    let yaml =
+        |name: &str, text: String, dof| (name.to_string(), format!("{name}.yaml"), text, dof);
     let mut robots = vec![
         yaml("fixed_only", FIXED_ONLY.to_string(), 0),
         yaml("mixed", MIXED.to_string(), 2),
@@ -89,7 +90,11 @@ fn robots() -> Vec<(String, String, String, usize)> {
     }
     // Names that try to inject code, and names that would shadow what generated code uses.
     for (i, name) in crate::hostile::HOSTILE.iter().enumerate() {
-        robots.push(yaml(&format!("hostile_{i}"), crate::hostile::yaml_robot(name), 2));
+        robots.push(yaml(
+            &format!("hostile_{i}"),
+            crate::hostile::yaml_robot(name),
+            2,
+        ));
         robots.push((
             format!("hostile_urdf_{i}"),
             format!("hostile_urdf_{i}.urdf"),
@@ -97,7 +102,18 @@ fn robots() -> Vec<(String, String, String, usize)> {
             2,
         ));
     }
-    for name in ["self", "option", "some", "none", "ok", "err", "result", "vec", "f64", "to string"] {
+    for name in [
+        "self",
+        "option",
+        "some",
+        "none",
+        "ok",
+        "err",
+        "result",
+        "vec",
+        "f64",
+        "to string",
+    ] {
         let module = format!("named_{}", name.replace(' ', "_"));
         robots.push(yaml(&module, crate::hostile::yaml_robot(name), 2));
     }

@@ -100,7 +100,9 @@ pub fn urdf_robot(name: &str) -> String {
 /// The generated code for a robot file's text, or `None` when it does not validate.
 pub fn generate(file: &str, text: &str) -> Option<String> {
     let loaded = kinc::front::load_str(file, text);
-    let model = loaded.model.filter(|_| !loaded.diagnostics.iter().any(|d| d.is_error()))?;
+    let model = loaded
+        .model
+        .filter(|_| !loaded.diagnostics.iter().any(|d| d.is_error()))?;
     let generated = kinc::generate(&model, file, &Selection::Principal).ok()?;
     Some(generated.code)
 }
@@ -116,10 +118,9 @@ fn items(code: &str) -> Vec<String> {
         }
     }
     let shown = |text: String| {
-        types
-            .iter()
-            .enumerate()
-            .fold(text, |text, (i, t)| text.replace(t.as_str(), &format!("T{i}")))
+        types.iter().enumerate().fold(text, |text, (i, t)| {
+            text.replace(t.as_str(), &format!("T{i}"))
+        })
     };
     let mut out = Vec::new();
     for item in &file.items {
@@ -186,9 +187,16 @@ fn hostile_names_stay_in_literals_and_escaped_comments() {
 
 #[test]
 fn a_newline_in_the_source_path_stays_in_the_header() {
-    let code = generate("robots/arm\npub fn injected() {}\n.yaml", &yaml_robot("arm")).expect("generates");
+    let code = generate(
+        "robots/arm\npub fn injected() {}\n.yaml",
+        &yaml_robot("arm"),
+    )
+    .expect("generates");
     assert_clean(&code);
-    assert_eq!(items(&code), items(&generate("arm.yaml", &yaml_robot("arm")).expect("plain")));
+    assert_eq!(
+        items(&code),
+        items(&generate("arm.yaml", &yaml_robot("arm")).expect("plain"))
+    );
 }
 
 proptest! {

@@ -507,7 +507,9 @@ mod tests {
     fn bad_type_names_are_errors() {
         let dir = tempfile::tempdir().expect("temp dir");
         let robot = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml");
-        for name in ["my arm", "", "Self", "self", "fn", "Option", "Some", "f64", "2Arms"] {
+        for name in [
+            "my arm", "", "Self", "self", "fn", "Option", "Some", "f64", "2Arms",
+        ] {
             let err = Config::new()
                 .chain(robot, "base", "link2", name)
                 .out_dir(dir.path())
@@ -526,7 +528,10 @@ mod tests {
             .quiet()
             .compile()
             .expect_err("one type name twice");
-        assert!(err.to_string().contains("two chains are named `Arm`"), "{err}");
+        assert!(
+            err.to_string().contains("two chains are named `Arm`"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -548,7 +553,11 @@ mod tests {
             .quiet()
             .compile()
             .expect_err("one output file for two robots");
-        assert!(err.to_string().contains("would both be generated into `arm.rs`"), "{err}");
+        assert!(
+            err.to_string()
+                .contains("would both be generated into `arm.rs`"),
+            "{err}"
+        );
         // Nothing was written.
         assert!(!dir.path().join("arm.rs").exists());
     }

@@ -71,7 +71,10 @@ fn errors_about_hostile_names_are_escaped() {
     assert_eq!(code, Some(1), "{stdout}{stderr}");
     assert_terminal_safe(&stdout, "validate stdout");
     assert_terminal_safe(&stderr, "validate stderr");
-    assert!(format!("{stdout}{stderr}").contains("b\\u{202e}\\u{7}"), "{stdout}{stderr}");
+    assert!(
+        format!("{stdout}{stderr}").contains("b\\u{202e}\\u{7}"),
+        "{stdout}{stderr}"
+    );
     // A usage error repeating a hostile argument.
     let (code, _, stderr) = kinc(&["fk", "robots/planar_2r.yaml", "--q", "1,\u{1b}[2J\u{202e}"]);
     assert_eq!(code, Some(2), "{stderr}");
@@ -98,6 +101,9 @@ fn generate_refuses_keyword_and_prelude_type_names() {
     }
     let (code, stdout, stderr) = kinc(&["generate", HOSTILE]);
     assert_eq!(code, Some(0), "{stderr}");
-    assert!(stdout.contains("pub struct HostilePubFnInjected;"), "{stdout}");
+    assert!(
+        stdout.contains("pub struct HostilePubFnInjected;"),
+        "{stdout}"
+    );
     assert!(!stdout.contains("\npub fn injected"), "{stdout}");
 }

@@ -178,7 +178,11 @@ pub fn select(model: &Model, selection: &Selection) -> Result<Vec<NamedChain>, S
                 })?;
                 name.clone()
             }
-            None => type_name(&format!("{}{}", type_name(model.name()), type_name(&chain.tip))),
+            None => type_name(&format!(
+                "{}{}",
+                type_name(model.name()),
+                type_name(&chain.tip)
+            )),
         };
         if named.iter().any(|n| n.type_name == type_name) {
             return Err(SelectionError::DuplicateName { name: type_name });

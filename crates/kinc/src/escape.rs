@@ -104,7 +104,8 @@ mod tests {
 
     #[test]
     fn escaped_text_has_no_unsafe_character() {
-        let hostile = "a\nb\rc\td\u{7}e\u{1b}[31mf\u{85}g\u{9b}h\u{202e}i\u{2066}j\u{2028}k\u{feff}";
+        let hostile =
+            "a\nb\rc\td\u{7}e\u{1b}[31mf\u{85}g\u{9b}h\u{202e}i\u{2066}j\u{2028}k\u{feff}";
         assert!(!line(hostile).chars().any(is_unsafe));
         assert_eq!(
             line(hostile),
