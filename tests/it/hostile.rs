@@ -126,7 +126,7 @@ fn items(code: &str) -> Vec<String> {
     for item in &file.items {
         match item {
             syn::Item::Impl(block) => {
-                let of = block.trait_.as_ref().map(|(_, path, _)| last(path));
+                let of = block.trait_.as_ref().map(|(path, _)| last(path));
                 let ty = match &*block.self_ty {
                     syn::Type::Path(p) => last(&p.path),
                     _ => "a type".to_string(),
