@@ -67,6 +67,7 @@ pub struct Config {
     out_dir: Option<PathBuf>,
     quiet: bool,
     xacro: xacro::Options,
+    max_input_bytes: Option<u64>,
 }
 
 impl Config {
@@ -79,6 +80,13 @@ impl Config {
     /// chains from its root to each leaf (e.g. `RogerLeftHand`).
     pub fn robot(&mut self, path: impl AsRef<Path>) -> &mut Self {
         self.entry(path.as_ref()).chains = Selection::Principal;
+        self
+    }
+
+    /// The largest robot file read, in bytes (default
+    /// [`kinc::front::DEFAULT_MAX_INPUT_BYTES`], 64 MiB); a larger file fails the build.
+    pub fn max_input_bytes(&mut self, bytes: u64) -> &mut Self {
+        self.max_input_bytes = Some(bytes);
         self
     }
 
@@ -213,7 +221,10 @@ impl Config {
             }
             expansion.load()
         } else {
-            kinc::front::load(&entry.path)
+            let limit = self
+                .max_input_bytes
+                .unwrap_or(kinc::front::DEFAULT_MAX_INPUT_BYTES);
+            kinc::front::load_limited(&entry.path, limit)
         };
         if !self.quiet {
             for d in loaded.diagnostics.iter().filter(|d| !d.is_error()) {

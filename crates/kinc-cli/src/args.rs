@@ -131,14 +131,29 @@ pub fn expression(text: &str) -> Result<f64, String> {
     Ok(value)
 }
 
-/// Writes a file, or fails with a usage error naming it.
-pub fn write(path: &Path, contents: &str) -> Result<(), Failure> {
+/// Writes a file, or fails with an I/O error naming it. `input` is the robot file read: it
+/// is never overwritten (a usage error).
+pub fn write(path: &Path, contents: &str, input: &Path) -> Result<(), Failure> {
+    if same_file(path, input) {
+        return Err(Failure::Usage(format!(
+            "-o {} is the robot file being read; refusing to overwrite it",
+            path.display()
+        )));
+    }
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
-            .map_err(|e| Failure::Usage(format!("cannot create {}: {e}", dir.display())))?;
+            .map_err(|e| Failure::Io(format!("cannot create {}: {e}", dir.display())))?;
     }
     std::fs::write(path, contents)
-        .map_err(|e| Failure::Usage(format!("cannot write {}: {e}", path.display())))
+        .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))
+}
+
+/// Whether two paths name one existing file (through links and `..` too).
+fn same_file(a: &Path, b: &Path) -> bool {
+    match (std::fs::canonicalize(a), std::fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
 }
 
 #[cfg(test)]

@@ -118,7 +118,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
             poses: &poses,
         })
         .map_err(|e| Failure::Usage(e.to_string()))?;
-        args::write(path, &picture)?;
+        args::write(path, &picture, &request.chain.file)?;
     }
     let report = EllipsoidsReport {
         chain: chain.label(),

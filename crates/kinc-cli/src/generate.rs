@@ -42,7 +42,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             e => Failure::Usage(e.to_string()),
         })?;
     match &a.output {
-        Some(path) => args::write(path, &generated.code),
+        Some(path) => args::write(path, &generated.code, &a.chains.file),
         None => {
             say_raw!("{}", generated.code);
             Ok(())

@@ -9,7 +9,8 @@
 //! kinc expand ur.urdf.xacro --arg ur_type=ur5e --arg name=ur5e --package ur_description=vendor/ur
 //! ```
 //!
-//! Exit status: 0 on success, 1 when a robot file has an error, 2 on a usage error.
+//! Exit status: 0 on success, 1 when a robot file has an error, 2 on a usage error, 3 when a
+//! file cannot be read or written (or is larger than `--max-input-bytes`).
 
 /// Prints a line of command output; a closed pipe (`kinc … | head`) ends the command quietly.
 macro_rules! say {
@@ -42,9 +43,16 @@ mod xacro;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+/// The exit codes, as `kinc --help` shows them.
+const EXIT_STATUS: &str = "Exit status:
+  0  success
+  1  a robot file is invalid (its located diagnostics are printed)
+  2  usage error (a wrong command line)
+  3  I/O error: a file cannot be read or written, or is larger than --max-input-bytes";
+
 /// A robot kinematics compiler.
 #[derive(Debug, Parser)]
-#[command(name = "kinc", version, about, long_about = None)]
+#[command(name = "kinc", version, about, long_about = None, after_help = EXIT_STATUS)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -111,6 +119,11 @@ fn main() -> ExitCode {
             eprintln!("error: {message}");
             ExitCode::from(2)
         }
+        Err(Failure::IoReported) => ExitCode::from(3),
+        Err(Failure::Io(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(3)
+        }
     }
 }
 
@@ -123,6 +136,27 @@ enum Failure {
     Usage(String),
     /// Standard output was closed by its reader; stop quietly.
     Closed,
+    /// A file could not be read or written (exit 3).
+    Io(String),
+    /// A robot file could not be read, and its diagnostic was printed (exit 3).
+    IoReported,
+}
+
+impl Failure {
+    /// The failure of a robot file that was loaded: an I/O failure when it could not be
+    /// read at all, else an invalid robot.
+    fn of(loaded: &kinc::front::Loaded) -> Failure {
+        use kinc::diag::Code;
+        let unread = loaded
+            .diagnostics
+            .iter()
+            .any(|d| d.is_error() && matches!(d.code, Code::Io | Code::TooLarge) && !d.span.is_known());
+        if unread {
+            Failure::IoReported
+        } else {
+            Failure::Reported
+        }
+    }
 }
 
 /// Writes command output to standard output.
@@ -139,10 +173,7 @@ fn emit(args: std::fmt::Arguments<'_>, newline: bool) -> Result<(), Failure> {
     match written {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(Failure::Closed),
-        Err(e) => {
-            eprintln!("error: cannot write the output: {e}");
-            Err(Failure::Reported)
-        }
+        Err(e) => Err(Failure::Io(format!("cannot write the output: {e}"))),
     }
 }
 
@@ -153,5 +184,6 @@ fn load_model(file: &std::path::Path) -> Result<kinc::model::Model, Failure> {
         use std::io::IsTerminal;
         eprint!("{}", loaded.render(std::io::stderr().is_terminal()));
     }
-    loaded.model.ok_or(Failure::Reported)
+    let failure = Failure::of(&loaded);
+    loaded.model.ok_or(failure)
 }

@@ -16,13 +16,21 @@ pub struct Args {
     format: FormatArg,
 }
 
-/// Validates every file; fails (exit 1) when any has an error.
+/// Validates every file; fails when any has an error (exit 1), or cannot be read (exit 3).
 pub fn run(a: &Args) -> Result<(), Failure> {
     let color = std::io::stdout().is_terminal();
-    let mut failed = false;
+    let mut failed = None;
     for file in &a.files {
         let loaded = crate::xacro::load(file);
-        failed |= loaded.has_errors();
+        if loaded.has_errors() {
+            // An unreadable file (exit 3) outranks an invalid one (exit 1).
+            failed = match (failed, crate::Failure::of(&loaded)) {
+                (Some(Failure::IoReported), _) | (_, Failure::IoReported) => {
+                    Some(Failure::IoReported)
+                }
+                _ => Some(Failure::Reported),
+            };
+        }
         match a.format.format {
             OutputFormat::Json => {
                 for d in &loaded.diagnostics {
@@ -45,9 +53,5 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             }
         }
     }
-    if failed {
-        Err(Failure::Reported)
-    } else {
-        Ok(())
-    }
+    failed.map_or(Ok(()), Err)
 }

@@ -162,7 +162,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
             dexterous: dexterous.as_ref(),
             poses: &poses,
         });
-        args::write(path, &picture)?;
+        args::write(path, &picture, &request.chain.file)?;
     }
     let report = WorkspaceReport {
         cell: Num(grid.cell),

@@ -24,10 +24,17 @@ pub struct XacroArgs {
     /// Let xacro files read environment variables with $(env) and $(optenv).
     #[arg(long, global = true)]
     allow_env: bool,
+    /// The largest robot file read, in bytes [default: 67108864 (64 MiB); xacro files and
+    /// their includes: 16 MiB each]. A larger file fails with exit status 3.
+    #[arg(long, value_name = "BYTES", global = true)]
+    max_input_bytes: Option<u64>,
 }
 
 /// The options of the command line, set once in `main`.
 static OPTIONS: OnceLock<Options> = OnceLock::new();
+
+/// The largest robot file read (`--max-input-bytes`), set once in `main`.
+static MAX_INPUT_BYTES: OnceLock<u64> = OnceLock::new();
 
 impl XacroArgs {
     /// Checks the options and makes them the ones every load uses.
@@ -45,7 +52,16 @@ impl XacroArgs {
             options.package_path(dir);
         }
         options.allow_env(self.allow_env);
+        if let Some(bytes) = self.max_input_bytes {
+            let mut limits = kinc::front::xacro::Limits::default();
+            limits.file_bytes = usize::try_from(bytes).unwrap_or(usize::MAX);
+            options.limits(limits);
+        }
         let _ = OPTIONS.set(options);
+        let _ = MAX_INPUT_BYTES.set(
+            self.max_input_bytes
+                .unwrap_or(kinc::front::DEFAULT_MAX_INPUT_BYTES),
+        );
         Ok(())
     }
 }
@@ -73,7 +89,11 @@ pub fn load(path: &Path) -> Loaded {
     if is_xacro(path) {
         kinc::front::xacro::load(path, options())
     } else {
-        kinc::front::load(path)
+        let max = MAX_INPUT_BYTES
+            .get()
+            .copied()
+            .unwrap_or(kinc::front::DEFAULT_MAX_INPUT_BYTES);
+        kinc::front::load_limited(path, max)
     }
 }
 

@@ -3,7 +3,8 @@
 //! status, the messages and the numbers it prints against what `--help`, `main.rs` and the
 //! README document.
 //!
-//! Exit statuses: 0 on success, 1 when a robot file has an error, 2 on a usage error.
+//! Exit statuses: 0 on success, 1 when a robot file has an error, 2 on a usage error, 3 when a
+//! file cannot be read or written.
 
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion};
 use serde_json::Value;
@@ -237,6 +238,48 @@ fn validate_reports_located_errors_and_exit_codes() {
         want.sort();
         assert_eq!(got, want, "diagnostics of {file}");
     }
+}
+
+#[test]
+fn io_failures_exit_3_and_the_robot_file_is_never_overwritten() {
+    let help = kinc(&["--help"]).expect_code(0, "--help");
+    for line in ["0  success", "1  a robot file is invalid", "2  usage error", "3  I/O error"] {
+        assert!(help.stdout().contains(line), "no `{line}` in:\n{}", help.stdout());
+    }
+
+    let missing = kinc(&["validate", "no/such/robot.urdf"]).expect_code(3, "a missing file");
+    assert!(missing.stdout().contains("error[io]"), "{}", missing.stdout());
+    // An unreadable file outranks an invalid one.
+    kinc(&["validate", "tests/corpus/urdf/cycle.urdf", "no/such.yaml"])
+        .expect_code(3, "an invalid and a missing file");
+    kinc(&["info", "no/such/robot.yaml"]).expect_code(3, "info of a missing file");
+
+    // Files over the limit are not read past it: /dev/zero fails at once.
+    let limited = kinc(&["validate", "--max-input-bytes", "100", "robots/ur5e.yaml"])
+        .expect_code(3, "a file over --max-input-bytes");
+    assert!(limited.stdout().contains("error[too-large]"), "{}", limited.stdout());
+    #[cfg(target_os = "linux")]
+    {
+        let started = std::time::Instant::now();
+        kinc(&["validate", "/dev/zero.urdf"]).expect_code(3, "a path that does not exist");
+        let zero = kinc(&["validate", "--max-input-bytes", "1000000", "/dev/zero"])
+            .expect_code(3, "/dev/zero");
+        assert!(zero.stdout().contains("larger than 1000000 bytes"), "{}", zero.stdout());
+        assert!(started.elapsed().as_secs() < 30);
+    }
+
+    // `-o` onto the robot file is a usage error, and the file is left as it was.
+    let robot = temp_path("robot.yaml");
+    let text = std::fs::read_to_string(format!("{ROOT}/robots/planar_2r.yaml")).expect("robot");
+    std::fs::write(&robot, &text).expect("copy");
+    let shown = robot.display().to_string();
+    let refused = kinc(&["generate", &shown, "-o", &shown]).expect_code(2, "-o onto the input");
+    assert!(refused.stderr.contains("refusing to overwrite"), "{}", refused.stderr);
+    assert_eq!(std::fs::read_to_string(&robot).expect("still there"), text);
+    // Writing into a directory that cannot be created is an I/O error.
+    let blocked = format!("{shown}/sub/out.rs");
+    kinc(&["generate", &shown, "-o", &blocked]).expect_code(3, "-o under a file");
+    let _ = std::fs::remove_file(&robot);
 }
 
 #[test]

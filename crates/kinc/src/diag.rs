@@ -74,6 +74,9 @@ codes! {
     EmptyFile => "empty-file",
     /// The file is not UTF-8 text.
     NotText => "not-text",
+    /// The file is larger than the input size limit, or holds more YAML nodes than a robot
+    /// of its size could need.
+    TooLarge => "too-large",
     /// The file extension names no format kinc reads.
     UnknownFormat => "unknown-format",
     /// The XML or YAML is malformed.
@@ -82,6 +85,8 @@ codes! {
     NotARobot => "not-a-robot",
     /// A required attribute or key is absent.
     MissingAttribute => "missing-attribute",
+    /// An element or key given twice where one is allowed (two `<axis>` in one joint).
+    DuplicateElement => "duplicate-element",
     /// A key that the format does not define.
     UnknownKey => "unknown-key",
     /// A value of the wrong type (a list where a number belongs, say).
@@ -122,6 +127,9 @@ codes! {
     MultipleRoots => "multiple-roots",
     /// A moving joint with a zero axis.
     ZeroAxis => "zero-axis",
+    /// An angle in a file in radians that is more than a full turn (`alpha: 90`): probably
+    /// written in degrees.
+    LooksLikeDegrees => "looks-like-degrees",
     /// A joint axis that is not of unit length (it is normalised).
     AxisNotUnit => "axis-not-unit",
     /// A revolute or prismatic joint without position limits.
@@ -162,7 +170,8 @@ codes! {
     EnvNotAllowed => "env-not-allowed",
     /// Macro calls or includes recurse too deeply, or an include includes itself.
     RecursionTooDeep => "recursion-too-deep",
-    /// A xacro expansion exceeds a bound on its size, nesting or work.
+    /// A xacro expansion, or what a URDF's entity references or a YAML file's aliases expand
+    /// to, exceeds a bound on its size, nesting or work.
     ExpansionTooLarge => "expansion-too-large",
     /// A xacro feature kinc does not read.
     UnsupportedXacro => "unsupported-xacro",
@@ -209,6 +218,9 @@ impl Span {
     }
 }
 
+/// The UTF-8 byte order mark some editors write at the start of a file.
+const BOM: &str = "\u{feff}";
+
 /// A source file's path and text, used to locate and render diagnostics.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SourceFile {
@@ -221,10 +233,20 @@ pub struct SourceFile {
 
 impl SourceFile {
     /// Wraps a path and its text.
+    ///
+    /// Lines end at `\n`, `\r\n` or a lone `\r` (old Mac files); a UTF-8 byte order mark
+    /// at the start is not counted as a column.
     pub fn new(path: impl Into<String>, text: impl Into<String>) -> Self {
         let text = text.into();
         let mut line_starts = vec![0];
-        line_starts.extend(text.match_indices('\n').map(|(i, _)| i + 1));
+        let bytes = text.as_bytes();
+        line_starts.extend(
+            bytes
+                .iter()
+                .enumerate()
+                .filter(|&(i, &b)| b == b'\n' || (b == b'\r' && bytes.get(i + 1) != Some(&b'\n')))
+                .map(|(i, _)| i + 1),
+        );
         SourceFile {
             path: path.into(),
             text,
@@ -248,7 +270,10 @@ impl SourceFile {
             Ok(i) => i,
             Err(i) => i - 1,
         };
-        let line_start = self.line_starts[line_index];
+        let mut line_start = self.line_starts[line_index];
+        if line_start == 0 && self.text.starts_with(BOM) {
+            line_start = BOM.len().min(start);
+        }
         let column = self.text[line_start..start].chars().count() + 1;
         Span {
             start,
@@ -262,6 +287,11 @@ impl SourceFile {
     pub fn span_at(&self, line: usize, column: usize, len: usize) -> Span {
         let Some(&line_start) = self.line_starts.get(line.saturating_sub(1)) else {
             return self.span(self.text.len(), self.text.len());
+        };
+        let line_start = if line_start == 0 && self.text.starts_with(BOM) {
+            BOM.len()
+        } else {
+            line_start
         };
         let offset = self.text[line_start..]
             .char_indices()
@@ -421,12 +451,14 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> Str
         let mut group = Group::with_title(level.primary_title(&d.message).id(d.code.as_str()));
         let file = d.file.as_deref().unwrap_or(file);
         if d.span.is_known() {
-            let mut annotation = AnnotationKind::Primary.span(d.span.range());
+            let (text, skipped) = shown_source(&file.text);
+            let range = d.span.start.saturating_sub(skipped)..d.span.end.saturating_sub(skipped);
+            let mut annotation = AnnotationKind::Primary.span(range);
             if let Some(label) = &d.label {
                 annotation = annotation.label(label.as_str());
             }
             group = group.element(
-                Snippet::source(file.text.as_str())
+                Snippet::source(text.as_ref())
                     .path(file.path.as_str())
                     .annotation(annotation),
             );
@@ -445,7 +477,34 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> Str
     out
 }
 
+/// A file's text as the renderer is given it, with the bytes skipped at its start: lines as
+/// [`SourceFile`] counts them (a lone `\r` becomes `\n`, which keeps every offset) and no
+/// byte order mark (so that columns agree).
+fn shown_source(text: &str) -> (std::borrow::Cow<'_, str>, usize) {
+    let skipped = if text.starts_with(BOM) { BOM.len() } else { 0 };
+    let text = &text[skipped..];
+    if !text.contains('\r') {
+        return (std::borrow::Cow::Borrowed(text), skipped);
+    }
+    let bytes = text.as_bytes();
+    let shown: String = text
+        .char_indices()
+        .map(|(i, c)| {
+            if c == '\r' && bytes.get(i + 1) != Some(&b'\n') {
+                '\n'
+            } else {
+                c
+            }
+        })
+        .collect();
+    (std::borrow::Cow::Owned(shown), skipped)
+}
+
 /// The candidate closest to `name`, when one is close enough to be a likely typo.
+///
+/// The search is bounded whatever the input: a name longer than [`SUGGESTION_MAX_LEN`] bytes
+/// gets no suggestion, candidates of very different length are skipped unscored, and at most
+/// [`SUGGESTION_MAX_CANDIDATES`] candidates are scored.
 ///
 /// ```
 /// assert_eq!(kinc::diag::did_you_mean("lenght", ["length", "angle"]), Some("length"));
@@ -455,13 +514,26 @@ pub fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<&'a str> {
+    if name.len() > SUGGESTION_MAX_LEN {
+        return None;
+    }
+    // Jaro–Winkler above 0.8 needs lengths within about a factor of two of each other.
+    let comparable = |c: &&str| c.len() <= 2 * name.len() + 2 && name.len() <= 2 * c.len() + 2;
     candidates
         .into_iter()
+        .filter(comparable)
+        .take(SUGGESTION_MAX_CANDIDATES)
         .map(|c| (strsim::jaro_winkler(name, c), c))
         .filter(|(score, _)| *score > 0.8)
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, c)| c)
 }
+
+/// The longest name (in bytes) [`did_you_mean`] finds a suggestion for.
+pub const SUGGESTION_MAX_LEN: usize = 128;
+
+/// How many candidates [`did_you_mean`] scores at most.
+pub const SUGGESTION_MAX_CANDIDATES: usize = 2_000;
 
 #[cfg(test)]
 mod tests {

@@ -107,10 +107,16 @@ impl Model {
             child_joints,
             couplings,
         };
-        // Every link must reach the root (no cycles).
-        (0..model.robot.links.len())
-            .all(|l| model.joints_to_root(l).is_some())
-            .then_some(model)
+        // Every link must be reached from the root (no cycles): one walk down the tree.
+        let mut reached = 0;
+        let mut pending = vec![model.root];
+        while let Some(link) = pending.pop() {
+            reached += 1;
+            for &j in &model.child_joints[link] {
+                pending.push(*model.links_by_name.get(&model.robot.joints[j].child)?);
+            }
+        }
+        (reached == model.robot.links.len()).then_some(model)
     }
 
     /// The description this model was built from.
@@ -228,17 +234,21 @@ impl Model {
     /// from the root to each leaf, without repeats.
     pub fn principal_chains(&self) -> Vec<Chain> {
         let mut chains: Vec<Chain> = Vec::new();
+        let mut default_ends = None;
         if let Some(Ok(chain)) = self.default_chain() {
+            default_ends = Some((chain.base.clone(), chain.tip.clone()));
             chains.push(chain);
         }
+        let root = &self.root().name;
         for leaf in self.leaves() {
-            if let Ok(chain) = self.chain(&self.root().name, &leaf.name) {
-                if !chains
-                    .iter()
-                    .any(|c| c.base == chain.base && c.tip == chain.tip)
-                {
-                    chains.push(chain);
-                }
+            let repeat = default_ends
+                .as_ref()
+                .is_some_and(|(base, tip)| base == root && *tip == leaf.name);
+            if repeat {
+                continue;
+            }
+            if let Ok(chain) = self.chain(root, &leaf.name) {
+                chains.push(chain);
             }
         }
         chains
@@ -274,13 +284,14 @@ impl Model {
         let down = &down[..down.len() - common];
 
         let mut chain = Chain::new(base, tip);
+        let mut variables = HashMap::new();
         if base_ref != FrameRef::Link(base_link) {
             let link = &self.robot.links[base_link];
             chain.push(base_offset.inverse(), None, Frame::identity(), &link.name);
         }
         for &j in up {
             let joint = &self.robot.joints[j];
-            let motion = self.motion(&mut chain.variables, j, -1.0);
+            let motion = self.motion(&mut chain.variables, &mut variables, j, -1.0);
             chain.push(
                 Frame::identity(),
                 motion,
@@ -290,7 +301,7 @@ impl Model {
         }
         for &j in down.iter().rev() {
             let joint = &self.robot.joints[j];
-            let motion = self.motion(&mut chain.variables, j, 1.0);
+            let motion = self.motion(&mut chain.variables, &mut variables, j, 1.0);
             chain.push(joint.origin, motion, Frame::identity(), &joint.child);
         }
         if tip_ref != FrameRef::Link(tip_link) {
@@ -330,7 +341,15 @@ impl Model {
         }
     }
 
-    fn motion(&self, variables: &mut Vec<Variable>, j: JointId, sign: f64) -> Option<Motion> {
+    /// The motion of joint `j` in a chain; `index` says where each leader's variable is in
+    /// `variables`, which gets the leader's variable when it is new.
+    fn motion(
+        &self,
+        variables: &mut Vec<Variable>,
+        index: &mut HashMap<JointId, usize>,
+        j: JointId,
+        sign: f64,
+    ) -> Option<Motion> {
         let joint: &Joint = &self.robot.joints[j];
         let kind = match joint.kind {
             JointKind::Fixed => return None,
@@ -338,13 +357,10 @@ impl Model {
             JointKind::Revolute | JointKind::Continuous => MotionKind::Rotate,
         };
         let coupling = self.couplings[j];
-        let variable = match variables.iter().position(|v| v.joint == coupling.leader) {
-            Some(i) => i,
-            None => {
-                variables.push(self.variable(coupling.leader));
-                variables.len() - 1
-            }
-        };
+        let variable = *index.entry(coupling.leader).or_insert_with(|| {
+            variables.push(self.variable(coupling.leader));
+            variables.len() - 1
+        });
         Some(Motion {
             joint: joint.name.clone(),
             kind,
@@ -357,27 +373,45 @@ impl Model {
 }
 
 /// Resolves every joint to its independent leader; `None` on a mimic cycle or dangling leader.
+/// Each joint is resolved once: a walk stops at the first joint already resolved.
 fn resolve_couplings(
     robot: &Robot,
     joints_by_name: &HashMap<String, JointId>,
 ) -> Option<Vec<Coupling>> {
-    (0..robot.joints.len())
-        .map(|start| {
-            let mut coupling = Coupling {
-                leader: start,
-                multiplier: 1.0,
-                offset: 0.0,
-            };
-            for _ in 0..=robot.joints.len() {
-                let Some(mimic) = &robot.joints[coupling.leader].mimic else {
-                    return Some(coupling);
-                };
-                // q = m·(m_l·q_ll + o_l) + o: compose outward-in.
-                coupling.offset += coupling.multiplier * mimic.offset;
-                coupling.multiplier *= mimic.multiplier;
-                coupling.leader = *joints_by_name.get(&mimic.joint)?;
+    let count = robot.joints.len();
+    let mut resolved: Vec<Option<Coupling>> = vec![None; count];
+    let mut path = Vec::new();
+    for start in 0..count {
+        path.clear();
+        let mut j = start;
+        let mut coupling = loop {
+            if let Some(c) = resolved[j] {
+                break c;
             }
-            None
-        })
-        .collect()
+            let Some(mimic) = &robot.joints[j].mimic else {
+                break Coupling {
+                    leader: j,
+                    multiplier: 1.0,
+                    offset: 0.0,
+                };
+            };
+            if path.len() > count {
+                return None;
+            }
+            path.push(j);
+            j = *joints_by_name.get(&mimic.joint)?;
+        };
+        resolved[j] = Some(coupling);
+        // q = m·(m_l·q_ll + o_l) + o: compose outward-in.
+        for &follower in path.iter().rev() {
+            let mimic = robot.joints[follower].mimic.as_ref()?;
+            coupling = Coupling {
+                leader: coupling.leader,
+                multiplier: mimic.multiplier * coupling.multiplier,
+                offset: mimic.multiplier * coupling.offset + mimic.offset,
+            };
+            resolved[follower] = Some(coupling);
+        }
+    }
+    resolved.into_iter().collect()
 }

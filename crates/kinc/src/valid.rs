@@ -113,6 +113,19 @@ fn check_names(robot: &Robot, out: &mut Vec<Diagnostic>) {
     }
 }
 
+/// At most [`LISTED`] names joined by `separator`, then how many more there are: messages
+/// about huge robots stay readable.
+fn listed(names: &[&str], separator: &str) -> String {
+    let mut text = names[..names.len().min(LISTED)].join(separator);
+    if names.len() > LISTED {
+        text.push_str(&format!("{separator}... ({} more)", names.len() - LISTED));
+    }
+    text
+}
+
+/// How many names a message lists.
+const LISTED: usize = 12;
+
 fn first_at(span: Span) -> String {
     if span.is_known() {
         format!(" (first at line {}, column {})", span.line, span.column)
@@ -121,19 +134,34 @@ fn first_at(span: Span) -> String {
     }
 }
 
-fn unknown_link(name: &str, span: Span, role: &str, robot: &Robot) -> Diagnostic {
+/// How many unknown references get a did-you-mean search: each search reads every link
+/// name, so a file with thousands of bad references would take quadratic time.
+const SUGGESTED_REFERENCES: usize = 32;
+
+fn unknown_link(
+    name: &str,
+    span: Span,
+    role: &str,
+    robot: &Robot,
+    suggested: &mut usize,
+) -> Diagnostic {
     let d = Diagnostic::error(
         Code::UnknownLink,
         format!("{role} refers to link `{name}`, which does not exist"),
         span,
     );
-    match did_you_mean(name, robot.links.iter().map(|l| l.name.as_str())) {
+    *suggested += 1;
+    let suggestion = (*suggested <= SUGGESTED_REFERENCES)
+        .then(|| did_you_mean(name, robot.links.iter().map(|l| l.name.as_str())))
+        .flatten();
+    match suggestion {
         Some(s) => d.with_hint(format!("did you mean `{s}`?")),
         None => d.with_hint(format!("add a link named `{name}`, or fix the name")),
     }
 }
 
 fn check_references(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let mut suggested = 0;
     let links: std::collections::HashSet<&str> =
         robot.links.iter().map(|l| l.name.as_str()).collect();
     for joint in &robot.joints {
@@ -144,11 +172,18 @@ fn check_references(robot: &Robot, out: &mut Vec<Diagnostic>) {
                 joint.spans.parent,
                 &role,
                 robot,
+                &mut suggested,
             ));
         }
         if !links.contains(joint.child.as_str()) {
             let role = format!("joint `{}`'s child", joint.name);
-            out.push(unknown_link(&joint.child, joint.spans.child, &role, robot));
+            out.push(unknown_link(
+                &joint.child,
+                joint.spans.child,
+                &role,
+                robot,
+                &mut suggested,
+            ));
         }
         if joint.parent == joint.child {
             out.push(
@@ -206,48 +241,44 @@ fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
     }
     let parent_link =
         |l: usize| parent[l].and_then(|j| index.get(robot.joints[j].parent.as_str()).copied());
-    // Links that never reach a parentless link lie on a cycle (or hang below one).
-    let mut reported = vec![false; robot.links.len()];
+    // Links that never reach a parentless link lie on a cycle (or hang below one). Each link
+    // is walked once: a walk stops at a link an earlier walk finished, and a walk that meets
+    // its own path has found a cycle (each cycle is found by exactly one walk).
+    let mut state = vec![Walk::Unseen; robot.links.len()];
+    let mut path = Vec::new();
     for start in 0..robot.links.len() {
+        path.clear();
         let mut l = start;
-        let mut steps = 0;
-        while let Some(p) = parent_link(l) {
-            l = p;
-            steps += 1;
-            if steps > robot.links.len() {
-                break;
+        let entry = loop {
+            match state[l] {
+                Walk::Done => break None,
+                Walk::OnPath => break Some(l),
+                Walk::Unseen => {}
             }
+            state[l] = Walk::OnPath;
+            path.push(l);
+            match parent_link(l) {
+                Some(p) => l = p,
+                None => break None,
+            }
+        };
+        for &m in &path {
+            state[m] = Walk::Done;
         }
-        if steps <= robot.links.len() || reported[start] {
-            continue;
-        }
-        // Walk the cycle once to name it and mark its members.
-        let mut cycle = vec![l];
-        let mut m = parent_link(l).unwrap_or(l);
-        while m != l && cycle.len() <= robot.links.len() {
-            cycle.push(m);
-            m = parent_link(m).unwrap_or(l);
-        }
-        if cycle.iter().any(|&c| reported[c]) {
-            reported[start] = true;
-            continue;
-        }
-        for &c in &cycle {
-            reported[c] = true;
-        }
-        reported[start] = true;
-        let names: Vec<&str> = cycle
+        let Some(entry) = entry else { continue };
+        let first = path.iter().position(|&m| m == entry).unwrap_or(0);
+        let names: Vec<&str> = path[first..]
             .iter()
             .rev()
             .map(|&c| robot.links[c].name.as_str())
             .collect();
-        let joint = parent[l].map(|j| &robot.joints[j]);
+        let joint = parent[entry].map(|j| &robot.joints[j]);
         out.push(
             Diagnostic::error(
                 Code::Cycle,
                 format!(
                     "the joints form a cycle: {} -> {}",
-                    names.join(" -> "),
+                    listed(&names, " -> "),
                     names[0]
                 ),
                 joint.map_or(Span::NONE, |j| j.span),
@@ -270,7 +301,7 @@ fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
                 format!(
                     "the robot has {} root links ({}); link `{}` is not connected to `{}`",
                     roots.len(),
-                    names.join(", "),
+                    listed(&names, ", "),
                     second.name,
                     names[0]
                 ),
@@ -282,6 +313,17 @@ fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
             )),
         );
     }
+}
+
+/// How far the cycle search has walked a link.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Walk {
+    /// Not yet walked.
+    Unseen,
+    /// On the path of the walk under way.
+    OnPath,
+    /// Walked: it reaches a root, or a cycle already reported.
+    Done,
 }
 
 fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
@@ -314,7 +356,16 @@ fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
             continue;
         }
         if joint.kind.is_moving() {
-            let norm = joint.axis.norm();
+            // When the squares overflow (`1e200 1e200 0`), scaled by the largest component
+            // first: the direction is still well defined.
+            let plain = joint.axis.norm();
+            let scale = if plain.is_finite() {
+                1.0
+            } else {
+                joint.axis.amax()
+            };
+            let direction = joint.axis / scale;
+            let norm = scale * direction.norm();
             if norm < tolerance::ZERO_LENGTH {
                 out.push(
                     Diagnostic::error(
@@ -336,18 +387,28 @@ fn check_joints(robot: &mut Robot, out: &mut Vec<Diagnostic>) {
                         Diagnostic::warning(
                             Code::AxisNotUnit,
                             format!(
-                                "joint `{}` has an axis of length {norm:.6}; it is normalised",
-                                joint.name
+                                "joint `{}` has an axis of length {}; it is normalised",
+                                joint.name,
+                                shown_length(norm)
                             ),
                             joint.spans.axis,
                         )
                         .with_hint("write a unit vector to silence this warning"),
                     );
                 }
-                joint.axis /= norm;
+                joint.axis = direction / direction.norm();
             }
         }
         check_limits(joint, out);
+    }
+}
+
+/// A length as a person reads it: fixed-point when moderate, scientific when not.
+fn shown_length(length: f64) -> String {
+    if (1e-3..1e6).contains(&length) {
+        format!("{length:.6}")
+    } else {
+        format!("{length:e}")
     }
 }
 
@@ -395,6 +456,8 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
         .enumerate()
         .map(|(i, j)| (j.name.as_str(), i))
         .collect();
+    let mut followers = Vec::new();
+    let mut suggested = 0;
     for (start, joint) in robot.joints.iter().enumerate() {
         let Some(mimic) = &joint.mimic else { continue };
         let span = joint.spans.mimic;
@@ -431,7 +494,10 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
                 ),
                 span,
             );
-            let hint = did_you_mean(&mimic.joint, robot.joints.iter().map(|j| j.name.as_str()))
+            suggested += 1;
+            let hint = (suggested <= SUGGESTED_REFERENCES)
+                .then(|| did_you_mean(&mimic.joint, robot.joints.iter().map(|j| j.name.as_str())))
+                .flatten()
                 .map_or_else(
                     || "name an existing joint".to_string(),
                     |s| format!("did you mean `{s}`?"),
@@ -453,41 +519,79 @@ fn check_mimics(robot: &Robot, out: &mut Vec<Diagnostic>) {
             );
             continue;
         }
-        // Follow the mimic references; report a cycle once, at its first joint in file order.
-        let mut seen = vec![start];
-        let mut current = leader;
-        while let Some(next) = robot.joints[current].mimic.as_ref() {
-            if seen.contains(&current) {
-                break;
+        followers.push(start);
+    }
+    check_mimic_cycles(robot, &index, &followers, out);
+}
+
+/// Reports each cycle of mimic references once, at its first joint in file order. `followers`
+/// are the mimic joints whose own mimic is otherwise sound. Each joint is walked once.
+fn check_mimic_cycles(
+    robot: &Robot,
+    index: &HashMap<&str, usize>,
+    followers: &[usize],
+    out: &mut Vec<Diagnostic>,
+) {
+    let leader = |j: usize| {
+        let mimic = robot.joints[j].mimic.as_ref()?;
+        index.get(mimic.joint.as_str()).copied()
+    };
+    let mut sound = vec![false; robot.joints.len()];
+    for &j in followers {
+        sound[j] = true;
+    }
+    let mut state = vec![Walk::Unseen; robot.joints.len()];
+    let mut path = Vec::new();
+    for &start in followers {
+        path.clear();
+        let mut j = start;
+        let entry = loop {
+            match state[j] {
+                Walk::Done => break None,
+                Walk::OnPath => break Some(j),
+                Walk::Unseen => {}
             }
-            seen.push(current);
-            match index.get(next.joint.as_str()) {
-                Some(&n) => current = n,
-                None => break,
+            state[j] = Walk::OnPath;
+            path.push(j);
+            match leader(j) {
+                Some(next) => j = next,
+                None => break None,
             }
+        };
+        for &m in &path {
+            state[m] = Walk::Done;
         }
-        if current == start && seen.iter().all(|&j| j >= start) {
-            let names: Vec<&str> = seen
-                .iter()
-                .map(|&j| robot.joints[j].name.as_str())
-                .collect();
-            out.push(
-                Diagnostic::error(
-                    Code::MimicCycle,
-                    format!(
-                        "mimic joints follow each other in a cycle: {} -> {}",
-                        names.join(" -> "),
-                        names[0]
-                    ),
-                    span,
-                )
-                .with_hint("one joint of the cycle must be independent; remove its mimic"),
-            );
+        let Some(entry) = entry else { continue };
+        let cycle = &path[path.iter().position(|&m| m == entry).unwrap_or(0)..];
+        let Some(first) = (0..cycle.len()).min_by_key(|&i| cycle[i]) else {
+            continue;
+        };
+        let first_joint = cycle[first];
+        if !sound[first_joint] {
+            continue;
         }
+        let names: Vec<&str> = cycle[first..]
+            .iter()
+            .chain(&cycle[..first])
+            .map(|&j| robot.joints[j].name.as_str())
+            .collect();
+        out.push(
+            Diagnostic::error(
+                Code::MimicCycle,
+                format!(
+                    "mimic joints follow each other in a cycle: {} -> {}",
+                    listed(&names, " -> "),
+                    names[0]
+                ),
+                robot.joints[first_joint].spans.mimic,
+            )
+            .with_hint("one joint of the cycle must be independent; remove its mimic"),
+        );
     }
 }
 
 fn check_attachments(robot: &Robot, out: &mut Vec<Diagnostic>) {
+    let mut suggested = 0;
     let links: std::collections::HashSet<&str> =
         robot.links.iter().map(|l| l.name.as_str()).collect();
     for frame in &robot.frames {
@@ -497,6 +601,7 @@ fn check_attachments(robot: &Robot, out: &mut Vec<Diagnostic>) {
                 frame.span,
                 &format!("frame `{}`", frame.name),
                 robot,
+                &mut suggested,
             ));
         }
         if frame
@@ -523,6 +628,7 @@ fn check_attachments(robot: &Robot, out: &mut Vec<Diagnostic>) {
                 camera.span,
                 &format!("camera `{}`", camera.name),
                 robot,
+                &mut suggested,
             ));
         }
         for (what, value) in [

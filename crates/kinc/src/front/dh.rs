@@ -123,6 +123,12 @@ pub struct DhTable {
     pub tool: Option<(String, Frame)>,
     /// Where the table is written.
     pub span: Span,
+    /// Where the base link is named (the table's span when it is not).
+    pub base_span: Span,
+    /// Where the flange is named (the table's span when it is not).
+    pub flange_span: Span,
+    /// Where the tool is written (the table's span when there is none).
+    pub tool_span: Span,
 }
 
 impl DhTable {
@@ -136,6 +142,9 @@ impl DhTable {
             flange: "flange".into(),
             tool: None,
             span: Span::NONE,
+            base_span: Span::NONE,
+            flange_span: Span::NONE,
+            tool_span: Span::NONE,
         }
     }
 
@@ -164,7 +173,7 @@ impl DhTable {
     pub fn append_to(&self, robot: &mut Robot) {
         robot.links.push(Link {
             name: self.base_link.clone(),
-            span: self.span,
+            span: self.base_span,
         });
         let mut parent = self.base_link.clone();
         // The constant transform carried from the previous row into the next joint's origin.
@@ -210,11 +219,12 @@ impl DhTable {
                 self.flange.clone(),
             );
             flange.origin = carried;
-            flange.span = self.span;
-            flange.spans.child = self.span;
+            flange.span = self.flange_span;
+            flange.spans.parent = self.flange_span;
+            flange.spans.child = self.flange_span;
             robot.links.push(Link {
                 name: self.flange.clone(),
-                span: self.span,
+                span: self.flange_span,
             });
             robot.joints.push(flange);
         }
@@ -223,7 +233,7 @@ impl DhTable {
                 name: name.clone(),
                 link: self.last_link().to_string(),
                 origin: *origin,
-                span: self.span,
+                span: self.tool_span,
             });
         }
     }

@@ -75,22 +75,62 @@ impl Loaded {
     }
 }
 
-/// Reads, parses and validates a robot file.
+/// The largest robot file read by default, in bytes (64 MiB): far above any real robot,
+/// small enough that a wrong path (`/dev/zero`, a disk image) fails at once.
+pub const DEFAULT_MAX_INPUT_BYTES: u64 = 64 << 20;
+
+/// Reads, parses and validates a robot file of at most [`DEFAULT_MAX_INPUT_BYTES`].
 pub fn load(path: impl AsRef<Path>) -> Loaded {
+    load_limited(path, DEFAULT_MAX_INPUT_BYTES)
+}
+
+/// Reads, parses and validates a robot file of at most `max_bytes` bytes; a larger file is
+/// [`Code::TooLarge`] (and is never read past the limit).
+///
+/// ```
+/// let path = std::env::temp_dir().join("kinc-doc-limited.urdf");
+/// std::fs::write(&path, "<robot name=\"r\"><link name=\"a\"/></robot>").unwrap();
+/// assert!(kinc::front::load_limited(&path, 1 << 20).model.is_some());
+/// let loaded = kinc::front::load_limited(&path, 10);
+/// assert_eq!(loaded.diagnostics[0].code, kinc::diag::Code::TooLarge);
+/// ```
+pub fn load_limited(path: impl AsRef<Path>, max_bytes: u64) -> Loaded {
     let path = path.as_ref();
     let shown = path.display().to_string();
-    match std::fs::read(path) {
+    match read_limited(path, max_bytes) {
         Ok(bytes) => load_bytes(&shown, &bytes),
-        Err(e) => Loaded {
-            source: SourceFile::new(shown.clone(), ""),
+        Err(d) => Loaded {
+            source: SourceFile::new(shown, ""),
             model: None,
-            diagnostics: vec![Diagnostic::error(
-                Code::Io,
-                format!("cannot read `{shown}`: {e}"),
-                Span::NONE,
-            )],
+            diagnostics: vec![d],
         },
     }
+}
+
+/// The bytes of a file of at most `max_bytes` bytes, read with that limit (so a device or a
+/// growing file is never read past it); otherwise the [`Code::Io`] or [`Code::TooLarge`]
+/// diagnostic saying why not.
+pub fn read_limited(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Diagnostic> {
+    use std::io::Read;
+    let shown = path.display();
+    let io = |e: std::io::Error| {
+        Diagnostic::error(Code::Io, format!("cannot read `{shown}`: {e}"), Span::NONE)
+            .with_hint("check the path and the file's permissions")
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(max_bytes.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > max_bytes {
+        return Err(Diagnostic::error(
+            Code::TooLarge,
+            format!("`{shown}` is larger than {max_bytes} bytes, the most a robot file may be"),
+            Span::NONE,
+        )
+        .with_hint("is this the right file? Raise the limit if a robot file really is this large"));
+    }
+    Ok(bytes)
 }
 
 /// Parses and validates a robot file's bytes; `path` picks the format and names the file.

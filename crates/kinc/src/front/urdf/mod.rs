@@ -16,6 +16,8 @@
 //!
 //! # What is checked here
 //!
+//! * Internal entities may expand to at most [`entities::MAX_ENTITY_EXPANSION`] bytes in all
+//!   ([`Code::ExpansionTooLarge`](crate::diag::Code::ExpansionTooLarge), at the declaration).
 //! * The XML must be well formed ([`Code::Syntax`](crate::diag::Code::Syntax), at the position the XML parser reports).
 //! * The root element must be `<robot>` ([`Code::NotARobot`](crate::diag::Code::NotARobot)) with a `name`; `<link>` needs a
 //!   `name`; `<joint>` needs `name`, `type`, `<parent link>` and `<child link>`
@@ -73,6 +75,7 @@
 //! assert_eq!((errors[0].span.line, errors[0].span.column), (8, 22));
 //! ```
 
+pub mod entities;
 mod errors;
 mod lower;
 mod read;
@@ -110,6 +113,7 @@ const XACRO_HINT: &str = "name it .urdf.xacro and kinc expands it (with --packag
 /// assert_eq!(errors[0].hint.as_deref(), Some("use one of: revolute, continuous, prismatic, fixed, planar, floating"));
 /// ```
 pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
+    entities::check(source).map_err(|d| vec![d])?;
     let options = ParsingOptions {
         allow_dtd: true,
         ..ParsingOptions::default()

@@ -318,6 +318,7 @@ impl<'s> Reader<'s> {
             }
             None => {}
         }
+        self.repeated_elements(node, &owner);
         for child in elements(node) {
             let known = [
                 "origin",
@@ -669,6 +670,34 @@ impl<'s> Reader<'s> {
             return None;
         }
         Some(out)
+    }
+
+    /// Reports a second `<parent>`, `<child>`, `<origin>`, `<axis>`, `<limit>` or `<mimic>` of
+    /// one joint: URDF allows one, and reading only the first would hide the others.
+    fn repeated_elements(&mut self, joint: Node, owner: &str) {
+        const ONCE: [&str; 6] = ["parent", "child", "origin", "axis", "limit", "mimic"];
+        let mut first: [Option<Span>; 6] = [None; 6];
+        for child in elements(joint) {
+            let Some(i) = ONCE.iter().position(|&n| n == child.tag_name().name()) else {
+                continue;
+            };
+            let span = self.tag_span(child);
+            match first[i] {
+                None => first[i] = Some(span),
+                Some(at) => {
+                    let name = ONCE[i];
+                    self.error(
+                        Code::DuplicateElement,
+                        format!(
+                            "{owner} has a second <{name}> (the first is at line {}, column {})",
+                            at.line, at.column
+                        ),
+                        span,
+                        format!("a joint has one <{name}>; remove one of the two"),
+                    );
+                }
+            }
+        }
     }
 
     /// Warns about a child element that looks like a misspelling of one kinc reads.

@@ -412,7 +412,18 @@ impl<'o> Expander<'o> {
                 "robot description files are far smaller; is this the right file?",
             ));
         }
-        let text = match std::fs::read(path) {
+        let read = crate::front::read_limited(path, self.limits.file_bytes as u64);
+        if read.as_ref().is_err_and(|d| d.code == Code::TooLarge) {
+            return Err(self.too_large(
+                format!(
+                    "{what} `{shown}` is larger than {} bytes, the most that is read",
+                    self.limits.file_bytes
+                ),
+                at,
+                "robot description files are far smaller; is this the right file?",
+            ));
+        }
+        let text = match read {
             Ok(bytes) => match String::from_utf8(bytes) {
                 Ok(text) if !text.contains('\0') => text,
                 _ => {
@@ -428,7 +439,7 @@ impl<'o> Expander<'o> {
             Err(e) => {
                 self.error(
                     Code::Io,
-                    format!("cannot read {what} `{shown}`: {e}"),
+                    format!("{what}: {}", e.message),
                     at,
                     "check the file's permissions",
                 );

@@ -299,7 +299,7 @@ fn relocate(mut d: Diagnostic, sources: &[Arc<SourceFile>], map: &SourceMap) -> 
 pub fn expand(path: impl AsRef<Path>, options: &Options) -> Expansion {
     let path = path.as_ref();
     let shown = path.display().to_string();
-    match std::fs::read(path) {
+    match crate::front::read_limited(path, options.limits.file_bytes as u64) {
         Ok(bytes) => match String::from_utf8(bytes) {
             Ok(text) => expand_str(&shown, &text, options),
             Err(_) => failed(
@@ -309,7 +309,7 @@ pub fn expand(path: impl AsRef<Path>, options: &Options) -> Expansion {
                 format!("`{shown}` is not UTF-8 text"),
             ),
         },
-        Err(e) => failed(&shown, "", Code::Io, format!("cannot read `{shown}`: {e}")),
+        Err(d) => failed(&shown, "", d.code, d.message),
     }
 }
 

@@ -9,6 +9,9 @@ pub(super) fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error)
         .location()
         .map_or(Span::NONE, |l| location_span(source, &l));
     let inner = error.without_snippet();
+    if let serde_saphyr::Error::Budget { breach, .. } = inner {
+        return budget(source, span, breach);
+    }
     // serde-saphyr's number and expression evaluator reports its errors as hook errors.
     if let serde_saphyr::Error::HookError { msg, .. } = inner {
         return bad_number(source, span, Some(msg));
@@ -23,6 +26,56 @@ pub(super) fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error)
         (Code::Syntax, None) => syntax_hint(&raw).to_string(),
         (_, None) => "see schemas/kinc-robot.schema.json for what each key holds".to_string(),
     };
+    Diagnostic::error(code, message, span).with_hint(hint)
+}
+
+/// A breach of the parser's budget, said in a person's terms.
+fn budget(source: &SourceFile, span: Span, breach: &serde_saphyr::budget::BudgetBreach) -> Diagnostic {
+    use serde_saphyr::budget::BudgetBreach as B;
+    let (code, message, hint) = match breach {
+        B::Nodes { .. } | B::Events { .. } => (
+            Code::ExpansionTooLarge,
+            "the YAML holds more nodes than its text spells out: its aliases expand it too far".to_string(),
+            "write the values out instead of repeating aliases (`*name`) of large anchors",
+        ),
+        B::Aliases { aliases } => (
+            Code::ExpansionTooLarge,
+            format!("the YAML uses more than {} aliases (`*name`)", aliases.saturating_sub(1)),
+            "write the values out instead of repeating aliases",
+        ),
+        B::Anchors { anchors } => (
+            Code::ExpansionTooLarge,
+            format!("the YAML defines more than {} anchors (`&name`)", anchors.saturating_sub(1)),
+            "a robot file needs few anchors; write the values out",
+        ),
+        B::AliasAnchorRatio { aliases, anchors } => (
+            Code::ExpansionTooLarge,
+            format!("the YAML repeats {anchors} anchors through {aliases} aliases"),
+            "write the values out instead of repeating aliases",
+        ),
+        B::RecordedAnchorEvents { .. } | B::RecordedAnchorBytes { .. } => (
+            Code::ExpansionTooLarge,
+            "the YAML's anchors hold more than can be repeated".to_string(),
+            "write the values out instead of anchoring large parts of the file",
+        ),
+        B::Depth { depth } => (
+            Code::ExpansionTooLarge,
+            format!("the YAML is nested {depth} levels deep"),
+            "a robot file nests a few levels; flatten the lists and mappings",
+        ),
+        B::ScalarBytes { .. } | B::InputBytes { .. } => (
+            Code::TooLarge,
+            "the YAML's text values are too large".to_string(),
+            "is this the right file? Robot files hold short names and numbers",
+        ),
+        _ => (
+            Code::ExpansionTooLarge,
+            "the YAML exceeds a bound on its size or structure".to_string(),
+            "is this the right file? Robot files are small and plainly structured",
+        ),
+    };
+    // The parser stops where it breaches without saying where: point at the file's start.
+    let span = if span.is_known() { span } else { source.span(0, 1) };
     Diagnostic::error(code, message, span).with_hint(hint)
 }
 

@@ -53,7 +53,7 @@ impl Units {
 pub(super) struct Lowering<'a> {
     source: &'a SourceFile,
     units: Units,
-    /// Every error found so far.
+    /// Every error (and warning) found so far.
     pub(super) errors: Vec<Diagnostic>,
 }
 
@@ -199,6 +199,22 @@ impl<'a> Lowering<'a> {
         }
     }
 
+    /// In a file whose angles are in radians, an angle of more than a full turn (`alpha:
+    /// 90`) was almost certainly written in degrees: a warning.
+    fn warn_degrees(&mut self, value: f64, span: Span, what: &str) {
+        if self.units.angle != 1.0 || value.abs() <= std::f64::consts::TAU + 1e-9 {
+            return;
+        }
+        self.errors.push(
+            Diagnostic::warning(
+                Code::LooksLikeDegrees,
+                format!("{what} is {value} rad, more than a full turn: is it in degrees?"),
+                span,
+            )
+            .with_hint("this file's angles are in radians: write the angle in radians (e.g. `pi/2`), or set `units: {angle: deg}`"),
+        );
+    }
+
     fn finite(&mut self, value: &Num, what: &str) -> f64 {
         if !value.value.is_finite() {
             let span = self.span(value);
@@ -249,7 +265,12 @@ impl<'a> Lowering<'a> {
         let rpy = origin.rpy.as_ref().map_or([0.0; 3], |v| {
             let span = self.span(v);
             self.reject_radian_expression(span, "rpy");
-            self.vector(v, &format!("the origin `rpy` of {owner}"))
+            let what = format!("the origin `rpy` of {owner}");
+            let rpy = self.vector(v, &what);
+            if let Some(&angle) = rpy.iter().max_by(|a, b| a.abs().total_cmp(&b.abs())) {
+                self.warn_degrees(angle, span, &what);
+            }
+            rpy
         });
         Frame::xyz_rpy(
             xyz.map(|x| self.units.length(x)),
@@ -433,12 +454,17 @@ impl<'a> Lowering<'a> {
         };
         let mut table = DhTable::new(convention);
         table.span = self.span(entry);
+        table.base_span = table.span;
+        table.flange_span = table.span;
+        table.tool_span = table.span;
         if let Some(base_link) = &dh.base_link {
             table.base_link = base_link.value.clone();
+            table.base_span = self.span(base_link);
         }
         table.base = self.origin(dh.base.as_ref(), "the DH base");
         if let Some(flange) = &dh.flange {
             table.flange = flange.value.clone();
+            table.flange_span = self.span(flange);
         }
         for (i, row) in dh.rows.iter().enumerate() {
             let r = &row.value;
@@ -474,6 +500,12 @@ impl<'a> Lowering<'a> {
                 num(&r.a, "a"),
                 num(&r.alpha, "alpha"),
             );
+            for (value, angle, what) in [(&r.theta, theta, "theta"), (&r.alpha, alpha, "alpha")] {
+                if let Some(value) = value {
+                    let span = self.span(value);
+                    self.warn_degrees(angle, span, &format!("`{what}` of {owner}"));
+                }
+            }
             let mut dh_row = DhRow::new(
                 joint.clone(),
                 r.link
@@ -493,6 +525,7 @@ impl<'a> Lowering<'a> {
             let owner = format!("tool `{}`", tool.value.name.value);
             let origin = self.origin(tool.value.origin.as_ref(), &owner);
             table.tool = Some((tool.value.name.value.clone(), origin));
+            table.tool_span = self.span(&tool.value.name);
         }
         Some(table)
     }

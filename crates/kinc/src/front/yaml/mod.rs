@@ -60,18 +60,36 @@ pub fn json_schema() -> String {
 }
 
 /// Parses a YAML robot file into IR.
+///
+/// The parser's budget grows with the file: a file may hold as many nodes as its text can
+/// spell out (a node takes at least two bytes, `0,`), so an ordinary robot of any size is
+/// read, while aliases that multiply nodes beyond that are
+/// [`Code::ExpansionTooLarge`](crate::diag::Code::ExpansionTooLarge).
 pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
-    let options = serde_saphyr::options! { angle_conversions: true };
+    let nodes = budget_nodes(source.text.len());
+    let mut budget = serde_saphyr::Budget::default();
+    budget.max_nodes = nodes;
+    budget.max_events = nodes.saturating_mul(2);
+    let options = serde_saphyr::options! { angle_conversions: true, budget: Some(budget) };
     let file: RobotFile = serde_saphyr::from_str_with_options(&source.text, options)
         .map_err(|e| vec![errors::from_serde_error(source, &e)])?;
     let mut lower = lower::Lowering::new(source);
     let robot = lower.robot(file);
-    if lower.errors.is_empty() {
-        Ok((robot, Vec::new()))
+    if !crate::diag::has_errors(&lower.errors) {
+        Ok((robot, lower.errors))
     } else {
         Err(lower.errors)
     }
 }
+
+/// The YAML nodes a file of `bytes` bytes may hold: what its text can spell out, and never
+/// fewer than serde-saphyr's default.
+fn budget_nodes(bytes: usize) -> usize {
+    (bytes / 2).max(MIN_BUDGET_NODES)
+}
+
+/// serde-saphyr's default node budget, the least a file gets.
+const MIN_BUDGET_NODES: usize = 250_000;
 
 /// The span of a serde-saphyr location in `source`.
 fn location_span(source: &SourceFile, location: &serde_saphyr::Location) -> Span {

@@ -1,0 +1,1 @@
+<?xml version="1.0"?><!-- Old Mac line endings (a lone CR): errors are still on their own line. --><robot name="r">  <link name="base"/>  <link name="upper"/>  <joint name="shoulder" type="revolute">    <parent link="base"/>    <child link="upper"/>    <axis xyz="0 0 one"/>    <limit lower="-1" upper="1" effort="10" velocity="1"/>  </joint></robot>
