@@ -450,8 +450,8 @@ pub fn render(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> Str
         };
         let mut group = Group::with_title(level.primary_title(&d.message).id(d.code.as_str()));
         let file = d.file.as_deref().unwrap_or(file);
+        let (text, skipped) = shown_source(&file.text);
         if d.span.is_known() {
-            let (text, skipped) = shown_source(&file.text);
             let range = d.span.start.saturating_sub(skipped)..d.span.end.saturating_sub(skipped);
             let mut annotation = AnnotationKind::Primary.span(range);
             if let Some(label) = &d.label {
