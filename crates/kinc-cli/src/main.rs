@@ -147,10 +147,9 @@ impl Failure {
     /// read at all, else an invalid robot.
     fn of(loaded: &kinc::front::Loaded) -> Failure {
         use kinc::diag::Code;
-        let unread = loaded
-            .diagnostics
-            .iter()
-            .any(|d| d.is_error() && matches!(d.code, Code::Io | Code::TooLarge) && !d.span.is_known());
+        let unread = loaded.diagnostics.iter().any(|d| {
+            d.is_error() && matches!(d.code, Code::Io | Code::TooLarge) && !d.span.is_known()
+        });
         if unread {
             Failure::IoReported
         } else {

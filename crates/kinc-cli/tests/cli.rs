@@ -243,12 +243,25 @@ fn validate_reports_located_errors_and_exit_codes() {
 #[test]
 fn io_failures_exit_3_and_the_robot_file_is_never_overwritten() {
     let help = kinc(&["--help"]).expect_code(0, "--help");
-    for line in ["0  success", "1  a robot file is invalid", "2  usage error", "3  I/O error"] {
-        assert!(help.stdout().contains(line), "no `{line}` in:\n{}", help.stdout());
+    for line in [
+        "0  success",
+        "1  a robot file is invalid",
+        "2  usage error",
+        "3  I/O error",
+    ] {
+        assert!(
+            help.stdout().contains(line),
+            "no `{line}` in:\n{}",
+            help.stdout()
+        );
     }
 
     let missing = kinc(&["validate", "no/such/robot.urdf"]).expect_code(3, "a missing file");
-    assert!(missing.stdout().contains("error[io]"), "{}", missing.stdout());
+    assert!(
+        missing.stdout().contains("error[io]"),
+        "{}",
+        missing.stdout()
+    );
     // An unreadable file outranks an invalid one.
     kinc(&["validate", "tests/corpus/urdf/cycle.urdf", "no/such.yaml"])
         .expect_code(3, "an invalid and a missing file");
@@ -257,14 +270,22 @@ fn io_failures_exit_3_and_the_robot_file_is_never_overwritten() {
     // Files over the limit are not read past it: /dev/zero fails at once.
     let limited = kinc(&["validate", "--max-input-bytes", "100", "robots/ur5e.yaml"])
         .expect_code(3, "a file over --max-input-bytes");
-    assert!(limited.stdout().contains("error[too-large]"), "{}", limited.stdout());
+    assert!(
+        limited.stdout().contains("error[too-large]"),
+        "{}",
+        limited.stdout()
+    );
     #[cfg(target_os = "linux")]
     {
         let started = std::time::Instant::now();
         kinc(&["validate", "/dev/zero.urdf"]).expect_code(3, "a path that does not exist");
         let zero = kinc(&["validate", "--max-input-bytes", "1000000", "/dev/zero"])
             .expect_code(3, "/dev/zero");
-        assert!(zero.stdout().contains("larger than 1000000 bytes"), "{}", zero.stdout());
+        assert!(
+            zero.stdout().contains("larger than 1000000 bytes"),
+            "{}",
+            zero.stdout()
+        );
         assert!(started.elapsed().as_secs() < 30);
     }
 
@@ -274,7 +295,11 @@ fn io_failures_exit_3_and_the_robot_file_is_never_overwritten() {
     std::fs::write(&robot, &text).expect("copy");
     let shown = robot.display().to_string();
     let refused = kinc(&["generate", &shown, "-o", &shown]).expect_code(2, "-o onto the input");
-    assert!(refused.stderr.contains("refusing to overwrite"), "{}", refused.stderr);
+    assert!(
+        refused.stderr.contains("refusing to overwrite"),
+        "{}",
+        refused.stderr
+    );
     assert_eq!(std::fs::read_to_string(&robot).expect("still there"), text);
     // Writing into a directory that cannot be created is an I/O error.
     let blocked = format!("{shown}/sub/out.rs");

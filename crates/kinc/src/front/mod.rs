@@ -128,7 +128,9 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Diagnostic> 
             format!("`{shown}` is larger than {max_bytes} bytes, the most a robot file may be"),
             Span::NONE,
         )
-        .with_hint("is this the right file? Raise the limit if a robot file really is this large"));
+        .with_hint(
+            "is this the right file? Raise the limit if a robot file really is this large",
+        ));
     }
     Ok(bytes)
 }

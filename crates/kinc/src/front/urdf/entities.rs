@@ -80,9 +80,7 @@ fn declarations(text: &str) -> HashMap<&str, Declaration<'_>> {
         if body.starts_with('%') {
             continue;
         }
-        let name_len = body
-            .find(|c: char| c.is_whitespace())
-            .unwrap_or(body.len());
+        let name_len = body.find(|c: char| c.is_whitespace()).unwrap_or(body.len());
         let (name, after) = body.split_at(name_len);
         let after = after.trim_start();
         let Some(quote) = after.chars().next().filter(|&c| c == '"' || c == '\'') else {

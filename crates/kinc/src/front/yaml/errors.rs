@@ -9,8 +9,21 @@ pub(super) fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error)
         .location()
         .map_or(Span::NONE, |l| location_span(source, &l));
     let inner = error.without_snippet();
-    if let serde_saphyr::Error::Budget { breach, .. } = inner {
-        return budget(source, span, breach);
+    match inner {
+        serde_saphyr::Error::Budget { breach, .. } => return budget(source, span, breach),
+        serde_saphyr::Error::NullIntoString { .. } => {
+            return Diagnostic::error(Code::WrongType, "expected a name here, found `null`", span)
+                .with_hint("write the name; quote it (`\"null\"`) if it really is called null");
+        }
+        serde_saphyr::Error::AliasReplayLimitExceeded { .. } => {
+            return Diagnostic::error(
+                Code::ExpansionTooLarge,
+                "the YAML's aliases (`*name`) repeat more than can be read",
+                span,
+            )
+            .with_hint("write the values out instead of repeating aliases of large anchors");
+        }
+        _ => {}
     }
     // serde-saphyr's number and expression evaluator reports its errors as hook errors.
     if let serde_saphyr::Error::HookError { msg, .. } = inner {
@@ -30,22 +43,33 @@ pub(super) fn from_serde_error(source: &SourceFile, error: &serde_saphyr::Error)
 }
 
 /// A breach of the parser's budget, said in a person's terms.
-fn budget(source: &SourceFile, span: Span, breach: &serde_saphyr::budget::BudgetBreach) -> Diagnostic {
+fn budget(
+    source: &SourceFile,
+    span: Span,
+    breach: &serde_saphyr::budget::BudgetBreach,
+) -> Diagnostic {
     use serde_saphyr::budget::BudgetBreach as B;
     let (code, message, hint) = match breach {
         B::Nodes { .. } | B::Events { .. } => (
             Code::ExpansionTooLarge,
-            "the YAML holds more nodes than its text spells out: its aliases expand it too far".to_string(),
+            "the YAML holds more nodes than its text spells out: its aliases expand it too far"
+                .to_string(),
             "write the values out instead of repeating aliases (`*name`) of large anchors",
         ),
         B::Aliases { aliases } => (
             Code::ExpansionTooLarge,
-            format!("the YAML uses more than {} aliases (`*name`)", aliases.saturating_sub(1)),
+            format!(
+                "the YAML uses more than {} aliases (`*name`)",
+                aliases.saturating_sub(1)
+            ),
             "write the values out instead of repeating aliases",
         ),
         B::Anchors { anchors } => (
             Code::ExpansionTooLarge,
-            format!("the YAML defines more than {} anchors (`&name`)", anchors.saturating_sub(1)),
+            format!(
+                "the YAML defines more than {} anchors (`&name`)",
+                anchors.saturating_sub(1)
+            ),
             "a robot file needs few anchors; write the values out",
         ),
         B::AliasAnchorRatio { aliases, anchors } => (
@@ -75,7 +99,11 @@ fn budget(source: &SourceFile, span: Span, breach: &serde_saphyr::budget::Budget
         ),
     };
     // The parser stops where it breaches without saying where: point at the file's start.
-    let span = if span.is_known() { span } else { source.span(0, 1) };
+    let span = if span.is_known() {
+        span
+    } else {
+        source.span(0, 1)
+    };
     Diagnostic::error(code, message, span).with_hint(hint)
 }
 
