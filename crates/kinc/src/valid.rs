@@ -267,12 +267,18 @@ fn check_structure(robot: &Robot, out: &mut Vec<Diagnostic>) {
         }
         let Some(entry) = entry else { continue };
         let first = path.iter().position(|&m| m == entry).unwrap_or(0);
-        let names: Vec<&str> = path[first..]
+        let cycle = &path[first..];
+        // Reported at the cycle's joint that comes first in the file.
+        let at = (0..cycle.len())
+            .min_by_key(|&i| parent[cycle[i]])
+            .unwrap_or(0);
+        let names: Vec<&str> = cycle[at..]
             .iter()
+            .chain(&cycle[..at])
             .rev()
             .map(|&c| robot.links[c].name.as_str())
             .collect();
-        let joint = parent[entry].map(|j| &robot.joints[j]);
+        let joint = parent[cycle[at]].map(|j| &robot.joints[j]);
         out.push(
             Diagnostic::error(
                 Code::Cycle,

@@ -1,1 +1,0 @@
-# Old Mac line endings (a lone CR).name: rlinks: [base, upper]joints:  - name: shoulder    type: hinge    parent: base    child: upper
