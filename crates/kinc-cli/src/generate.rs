@@ -43,7 +43,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         eprintln!("warning: {renamed}");
     }
     match &a.output {
-        Some(path) => args::write(path, &generated.code),
+        Some(path) => args::write(path, &generated.code, &a.chains.file),
         None => crate::emit_document(&generated.code),
     }
 }
