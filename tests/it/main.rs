@@ -4,6 +4,8 @@ mod corpus;
 mod generated;
 mod ik;
 mod ik_cases;
+mod msrv;
+mod readme;
 mod robots;
 mod schema;
 mod seed;

@@ -9,7 +9,7 @@
 //! fn main() -> Result<(), Box<dyn std::error::Error>> {
 //!     kinc_build::Config::new()
 //!         .robot("robots/ur5e.yaml")
-//!         .chain("robots/roger.yaml", "base", "left_hand", "RogerLeftArm")
+//!         .chain("robots/roger.yaml", "base", "left_endpoint", "RogerLeftArm")
 //!         .compile()?;
 //!     Ok(())
 //! }
@@ -76,7 +76,7 @@ impl Config {
     }
 
     /// Compiles a robot file's default chain (type named after the robot, e.g. `Ur5e`) and the
-    /// chains from its root to each leaf (e.g. `RogerLeftHand`).
+    /// chains from its root to each leaf (e.g. `RogerLeftForearm`).
     pub fn robot(&mut self, path: impl AsRef<Path>) -> &mut Self {
         self.entry(path.as_ref()).chains = Selection::Principal;
         self

@@ -123,7 +123,7 @@ pub enum SelectionError {
 
 /// The principal chains of a robot ([`Model::principal_chains`]), analysed, with type names:
 /// the default chain is named after the robot (`Ur5e`), the others after the robot and their
-/// tip (`RogerLeftHand`).
+/// tip (`RogerLeftForearm`).
 pub fn named_chains(model: &Model) -> Vec<NamedChain> {
     let robot = type_name(model.name());
     let default = model.robot().default_chain.as_ref();

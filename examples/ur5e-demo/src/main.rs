@@ -1,30 +1,33 @@
-//! A downstream crate using kinc-generated kinematics: forward kinematics and the Jacobian of a
-//! UR5e, compiled from `robots/ur5e.yaml` by `build.rs`.
+//! The README's `src/main.rs`, verbatim (tests/it/readme.rs checks), and a test that runs it.
 
+// src/main.rs
 kinc_runtime::include_kinematics!("ur5e");
+kinc_runtime::include_kinematics!("roger");
 
-use kinc_runtime::Kinematics;
-
-/// Prints the tip pose and the Jacobian's determinant at a configuration.
 fn main() {
     let q = [0.1, -1.2, 1.4, -0.3, 1.57, 0.2];
-    let pose = Ur5e::fk(&q);
-    let t = pose.translation.vector;
-    println!("{} joints: {:?}", Ur5e::DOF, Ur5e::JOINT_NAMES);
-    println!(
-        "tool position at q = {q:?}: [{:.6}, {:.6}, {:.6}] m",
-        t.x, t.y, t.z
-    );
-    println!("det J = {:.6e}", Ur5e::jacobian(&q).determinant());
-    println!(
-        "within limits: {}",
-        <Ur5e as Kinematics<6>>::within_limits(&q)
-    );
+    let pose = Ur5e::fk(&q); // nalgebra::Isometry3<f64>
+    let jacobian = Ur5e::jacobian(&q); // nalgebra::SMatrix<f64, 6, 6>
+    println!("det J = {:.4}", jacobian.determinant());
+    for (solution, singular) in Ur5e::ik(&pose).iter() {
+        println!("{solution:?} {singular}");
+    }
+    let nearest = Ur5e::ik_nearest(&pose, &q); // sorted by distance, 2π variants chosen
+    let closest = nearest.get(0).expect("q itself is a solution");
+    assert!(closest.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
+
+    let hand = LeftArm::fk(&[0.3, 0.5]); // Roger's left arm: 2 DOF, planar
+    println!("left hand at {}", hand.translation.vector.transpose());
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_readme_example_runs() {
+        main();
+    }
 
     #[test]
     fn generated_fk_matches_the_published_zero_pose() {

@@ -1,0 +1,1 @@
+../../../robots/ur5e.yaml
