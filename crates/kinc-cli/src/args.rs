@@ -25,7 +25,8 @@ impl RobotArg {
 pub struct ChainArgs {
     /// A robot file (URDF or kinc YAML).
     pub file: PathBuf,
-    /// The chain, as BASE:TIP [default: the robot's default chain, or root to its only leaf].
+    /// The chain, as BASE:TIP [default: the file's chain, else the root-to-leaf chain with the
+    /// most joints].
     #[arg(long, value_name = "BASE:TIP")]
     pub chain: Option<String>,
 }
@@ -60,7 +61,7 @@ pub fn chain(model: &Model, spec: Option<&str>) -> Result<Chain, Failure> {
     };
     result.map_err(|e| match e {
         ChainError::Ambiguous { leaves } => Failure::Usage(format!(
-            "the robot has several leaves ({}); name a chain with --chain BASE:TIP",
+            "the chains to {} have equally many joints; name one with --chain BASE:TIP",
             leaves.join(", ")
         )),
         e => Failure::Usage(e.to_string()),
@@ -131,11 +132,33 @@ pub fn expression(text: &str) -> Result<f64, String> {
     Ok(value)
 }
 
-/// Writes a file, or fails with a usage error naming it.
+/// A robot file's path as generated headers name it: as given, without a leading `./`, with
+/// `/` separators, and relative to the current folder when it lies inside it (so that
+/// `kinc generate ./robots/a.yaml` and a build script's `robots/a.yaml` write the same file).
+pub fn shown_path(path: &Path) -> String {
+    let current = std::env::current_dir().ok();
+    let relative = current
+        .as_deref()
+        .and_then(|dir| path.strip_prefix(dir).ok())
+        .unwrap_or(path);
+    let parts: Vec<String> = relative
+        .components()
+        .filter(|c| !matches!(c, std::path::Component::CurDir))
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    match (relative.has_root(), parts.as_slice()) {
+        (true, [root, rest @ ..]) => format!("{root}{}", rest.join("/")),
+        _ => parts.join("/"),
+    }
+}
+
+/// Writes a file, creating its folder (and saying so on standard error) when missing, or
+/// fails with a usage error naming it.
 pub fn write(path: &Path, contents: &str) -> Result<(), Failure> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty() && !d.exists()) {
         std::fs::create_dir_all(dir)
             .map_err(|e| Failure::Usage(format!("cannot create {}: {e}", dir.display())))?;
+        eprintln!("created folder {}", dir.display());
     }
     std::fs::write(path, contents)
         .map_err(|e| Failure::Usage(format!("cannot write {}: {e}", path.display())))

@@ -1,9 +1,9 @@
-//! `kinc generate FILE [--chain BASE:TIP] [--name NAME] [-o OUT]`
+//! `kinc generate FILE [--chain BASE:TIP] [--name NAME] [-o OUT [--check]]`
 
 use crate::Failure;
 use crate::args::{self, ChainsArgs};
 use kinc::compile::{ChainRequest, Selection, SelectionError};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Arguments of `kinc generate`.
 #[derive(Debug, clap::Args)]
@@ -14,8 +14,12 @@ pub struct Args {
     #[arg(long)]
     name: Option<String>,
     /// Write to this file instead of standard output.
-    #[arg(short, long)]
+    #[arg(short, long, value_name = "FILE")]
     output: Option<PathBuf>,
+    /// Write nothing: exit 1 and print a unified diff when the -o file is not what would be
+    /// generated (for crates that commit their generated code).
+    #[arg(long, requires = "output")]
+    check: bool,
 }
 
 /// Prints (or writes) the generated Rust module.
@@ -34,7 +38,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         None if a.name.is_some() => return Err(Failure::Usage("--name needs --chain".into())),
         None => Selection::Principal,
     };
-    let generated = kinc::generate(&model, &a.chains.file.display().to_string(), &selection)
+    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection)
         .map_err(|e| match e {
             SelectionError::TypeName { name } => {
                 Failure::Usage(format!("--name `{name}` is not a Rust type name"))
@@ -42,10 +46,37 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             e => Failure::Usage(e.to_string()),
         })?;
     match &a.output {
+        Some(path) if a.check => check(path, &generated.code),
         Some(path) => args::write(path, &generated.code),
         None => {
             say_raw!("{}", generated.code);
             Ok(())
         }
     }
+}
+
+/// Compares a committed generated file with what kinc generates now.
+fn check(path: &Path, generated: &str) -> Result<(), Failure> {
+    let committed = match std::fs::read_to_string(path) {
+        Ok(text) => text,
+        Err(e) => {
+            eprintln!("error: cannot read {}: {e}", path.display());
+            return Err(Failure::Reported);
+        }
+    };
+    if committed == generated {
+        return Ok(());
+    }
+    let shown = path.display().to_string();
+    let diff = similar::TextDiff::from_lines(&committed, generated);
+    say_raw!(
+        "{}",
+        diff.unified_diff()
+            .context_radius(3)
+            .header(&shown, &format!("{shown} (generated now)"))
+    );
+    eprintln!(
+        "error: {shown} is stale: regenerate it with the same command without --check"
+    );
+    Err(Failure::Reported)
 }

@@ -36,6 +36,8 @@ struct InfoReport {
     joints: Vec<JointInfo>,
     leaves: Vec<String>,
     links: Vec<String>,
+    /// The chain the chain commands use without `--chain`, and why.
+    main_chain: Option<MainChain>,
     name: String,
     root: String,
 }
@@ -111,6 +113,13 @@ struct IkInfo {
 struct Ends {
     base: String,
     tip: String,
+}
+
+#[derive(Debug, Serialize)]
+struct MainChain {
+    base: String,
+    tip: String,
+    why: &'static str,
 }
 
 #[derive(Debug, Serialize)]
@@ -193,6 +202,11 @@ impl InfoReport {
             joints,
             leaves: model.leaves().iter().map(|l| l.name.clone()).collect(),
             links: robot.links.iter().map(|l| l.name.clone()).collect(),
+            main_chain: model.main_chain_choice().ok().map(|(c, why)| MainChain {
+                base: c.base,
+                tip: c.tip,
+                why: why.describe(),
+            }),
             name: model.name().to_string(),
             root: model.root().name.clone(),
         }
@@ -239,6 +253,10 @@ impl fmt::Display for InfoReport {
         writeln!(f, "root   {}", self.root)?;
         writeln!(f, "dof    {}", self.dof)?;
         writeln!(f, "leaves {}", self.leaves.join(", "))?;
+        match &self.main_chain {
+            Some(m) => writeln!(f, "main   {}:{} ({})", m.base, m.tip, m.why)?,
+            None => writeln!(f, "main   none: several chains tie, name one with --chain")?,
+        }
         writeln!(f, "\njoints")?;
         for j in &self.joints {
             let mut line = format!(
@@ -278,7 +296,11 @@ impl fmt::Display for InfoReport {
                 .max_solutions
                 .map(|n| format!(", up to {n} solutions"))
                 .unwrap_or_default();
-            writeln!(f, "    ik: {} ({}{solutions})", ik.class, ik.method)?;
+            if ik.class == ik.method {
+                writeln!(f, "    ik: {}{solutions}", ik.class)?;
+            } else {
+                writeln!(f, "    ik: {} ({}{solutions})", ik.class, ik.method)?;
+            }
             if let Some(free) = &ik.free_joint {
                 writeln!(f, "      free joint: {free} (given by the caller)")?;
             }
@@ -286,11 +308,15 @@ impl fmt::Display for InfoReport {
                 writeln!(f, "      {relation}")?;
             }
             if ik.method == "closed-form" {
-                writeln!(
-                    f,
-                    "      largest deviation from the ideal geometry: {:.1e}",
-                    ik.deviation
-                )?;
+                if ik.deviation == 0.0 {
+                    writeln!(f, "      the geometry is exactly ideal")?;
+                } else {
+                    writeln!(
+                        f,
+                        "      largest deviation from the ideal geometry: {:.1e}",
+                        ik.deviation
+                    )?;
+                }
                 let steps = ik.steps.as_deref().unwrap_or_default();
                 writeln!(f, "      steps: {}", steps.join(", "))?;
             }

@@ -4,6 +4,7 @@
 //! kinc validate robots/ur5e.yaml robots/panda.yaml
 //! kinc info robots/ur5e.yaml --format json
 //! kinc generate robots/ur5e.yaml -o src/ur5e.rs
+//! kinc init my_arm --dir robots
 //! kinc ik robots/ur5e.yaml --pose 0.4,0.1,0.3,1,0,0,0
 //! kinc validate ur.urdf.xacro --arg ur_type=ur5e --arg name=ur5e --package-path vendor/
 //! kinc expand ur.urdf.xacro --arg ur_type=ur5e --arg name=ur5e --package ur_description=vendor/ur
@@ -33,6 +34,7 @@ mod fk;
 mod generate;
 mod ik;
 mod info;
+mod init;
 mod output;
 mod validate;
 mod vision;
@@ -71,8 +73,10 @@ enum Command {
         /// A xacro file.
         file: std::path::PathBuf,
     },
-    /// Print the JSON Schema of kinc's YAML robot format.
-    Schema,
+    /// Print (or write) the JSON Schema of kinc's YAML robot format.
+    Schema(init::SchemaArgs),
+    /// Write a starter robot file NAME.yaml and the schema its first line names.
+    Init(init::InitArgs),
     /// Kinematic conditioning at a configuration: JJᵀ eigen-axes, manipulability, condition
     /// number, ellipsoids, null space and frame poses.
     Analyze(analyze::Args),
@@ -95,7 +99,8 @@ fn main() -> ExitCode {
         Command::Check(a) => check::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Ik(a) => ik::run(&a),
-        Command::Schema => emit(format_args!("{}", kinc::front::yaml::json_schema()), false),
+        Command::Schema(a) => init::schema(&a),
+        Command::Init(a) => init::init(&a),
         Command::Analyze(a) => analyze::run(&a),
         Command::Workspace(a) => workspace::run(&a),
         Command::Ellipsoids(a) => ellipsoids::run(&a),

@@ -213,10 +213,10 @@ pub enum ChainError {
         /// The name given for both ends.
         name: String,
     },
-    /// No default chain, and the robot has several leaves.
-    #[error("the robot has several leaves ({}) and no default chain: name one by its base and tip", leaves.join(", "))]
+    /// No default chain, and several root-to-leaf chains tie for the most joints.
+    #[error("the robot has no default chain, and the chains to {} have equally many joints: name one by its base and tip", leaves.join(", "))]
     Ambiguous {
-        /// The leaf links.
+        /// The leaves at the end of the tied chains.
         leaves: Vec<String>,
     },
 }

@@ -42,6 +42,28 @@ pub struct Coupling {
     pub offset: f64,
 }
 
+/// Why [`Model::main_chain`] chose its chain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MainChainReason {
+    /// The file declares it (`chain:` in YAML).
+    Declared,
+    /// The robot has one leaf: the chain runs from the root to it.
+    OnlyLeaf,
+    /// Of the root-to-leaf chains, it has the most joint variables.
+    MostJoints,
+}
+
+impl MainChainReason {
+    /// Why, in words: "declared in the file", "the root to the only leaf", …
+    pub fn describe(self) -> &'static str {
+        match self {
+            MainChainReason::Declared => "declared in the file",
+            MainChainReason::OnlyLeaf => "the root to the only leaf",
+            MainChainReason::MostJoints => "the root-to-leaf chain with the most joints",
+        }
+    }
+}
+
 /// A validated robot: a tree of links and joints with named frames and cameras.
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -209,17 +231,42 @@ impl Model {
         Some(self.chain(&spec.base, &spec.tip))
     }
 
-    /// The chain commands use when not told one: the file's default chain, or the chain from
-    /// the root to the only leaf (including the leaf's frames when exactly one is attached).
+    /// The chain commands use when not told one: the file's default chain, else the
+    /// root-to-leaf chain with the most joint variables (a `base` or sensor leaf hanging off
+    /// the root loses to the arm), including the leaf's frames when exactly one is attached.
+    /// Fails when several leaves tie for the most.
     pub fn main_chain(&self) -> Result<Chain, ChainError> {
+        self.main_chain_choice().map(|(chain, _)| chain)
+    }
+
+    /// [`Model::main_chain`] and why it was chosen.
+    ///
+    /// ```
+    /// # let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+    /// # let model = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap();
+    /// let (chain, why) = model.main_chain_choice().unwrap();
+    /// assert_eq!((chain.tip.as_str(), why), ("tool", kinc::model::MainChainReason::Declared));
+    /// ```
+    pub fn main_chain_choice(&self) -> Result<(Chain, MainChainReason), ChainError> {
         if let Some(chain) = self.default_chain() {
-            return chain;
+            return chain.map(|c| (c, MainChainReason::Declared));
         }
         let leaves = self.leaves();
-        match leaves.as_slice() {
-            [leaf] => self.chain(&self.root().name, &leaf.name),
+        if let [leaf] = leaves.as_slice() {
+            return self
+                .chain(&self.root().name, &leaf.name)
+                .map(|c| (c, MainChainReason::OnlyLeaf));
+        }
+        let chains: Vec<Chain> = leaves
+            .iter()
+            .filter_map(|leaf| self.chain(&self.root().name, &leaf.name).ok())
+            .collect();
+        let most = chains.iter().map(Chain::dof).max().unwrap_or(0);
+        let mut longest: Vec<Chain> = chains.into_iter().filter(|c| c.dof() == most).collect();
+        match longest.len() {
+            1 => Ok((longest.remove(0), MainChainReason::MostJoints)),
             _ => Err(ChainError::Ambiguous {
-                leaves: leaves.iter().map(|l| l.name.clone()).collect(),
+                leaves: longest.iter().map(|c| c.tip.clone()).collect(),
             }),
         }
     }

@@ -21,6 +21,24 @@ pub struct PlaneEllipse {
     pub angle: f64,
 }
 
+impl PlaneEllipse {
+    /// Half the width and height of the ellipse's axis-aligned bounding box.
+    ///
+    /// ```
+    /// let e = kinc_analysis::plot::PlaneEllipse { major: 2.0, minor: 1.0, angle: std::f64::consts::FRAC_PI_2 };
+    /// let [hx, hy] = e.half_extents();
+    /// assert!((hx - 1.0).abs() < 1e-12 && (hy - 2.0).abs() < 1e-12);
+    /// ```
+    pub fn half_extents(&self) -> [f64; 2] {
+        let (sin, cos) = self.angle.sin_cos();
+        let (a, b) = (self.major, self.minor);
+        [
+            (a * a * cos * cos + b * b * sin * sin).sqrt(),
+            (a * a * sin * sin + b * b * cos * cos).sqrt(),
+        ]
+    }
+}
+
 /// The shadow of an ellipsoid on a plane: for the ellipsoid `{x : xᵀA⁻¹x ≤ 1}` with
 /// `A = Σ lᵢ² eᵢeᵢᵀ` (axes `eᵢ` in the task's rows, half-lengths `lᵢ`, each capped at `cap`),
 /// the ellipse `PAPᵀ` for the plane's rows `P`. TaskSpace rows that are not in the plane are
@@ -90,7 +108,8 @@ pub struct EllipsoidPicture<'a> {
 /// A figure of velocity (left panel, `JJᵀ`) and force (right panel, `(JJᵀ)⁻¹`) ellipsoids
 /// at the chain's tip for each configuration, like the seed's Figure 4.21. Spatial ellipsoids
 /// are drawn as their shadows on the plane ([`shadow`]). Each panel has its own scale, given
-/// in the legend; force axes that are unbounded at a singularity run off the panel.
+/// in the legend; each panel's view fits its robots and ellipses, force axes that are
+/// unbounded at a singularity drawn at 1.5 times the robot's size.
 ///
 /// Fails for the `pose` task (the pictures show endpoint velocity and force) and for bad
 /// configurations.
@@ -146,15 +165,51 @@ pub fn ellipsoid_figure(picture: &EllipsoidPicture<'_>) -> Result<String, Figure
         }
     };
     let scales = [scale_for(false), scale_for(true)];
-    let reach = 0.3 * size;
+    // The ellipses as drawn (semi-axes in plot metres, unbounded force axes at a singularity
+    // capped at 1.5 times the robot's size), and each panel's bounds around them and the
+    // robots, so that the panel shows all of both.
+    let shadows: [Vec<PlaneEllipse>; 2] = [0, 1].map(|panel| {
+        robots
+            .iter()
+            .map(|(c, _)| {
+                let axes = if panel == 0 {
+                    c.velocity_ellipsoid()
+                } else {
+                    c.force_ellipsoid()
+                };
+                let e = shadow(&axes, picture.task, plane, 1.5 * size / scales[panel]);
+                PlaneEllipse {
+                    major: e.major * scales[panel],
+                    minor: e.minor * scales[panel],
+                    angle: e.angle,
+                }
+            })
+            .collect()
+    });
     let pad = 0.06 * size;
-    let lo = [lo[0] - reach - pad, lo[1] - reach - pad];
-    let hi = [hi[0] + reach + pad, hi[1] + reach + pad];
-    let (plot_w, plot_h) = fit_box(hi[0] - lo[0], hi[1] - lo[1], 400.0, 400.0);
+    let bounds = shadows.each_ref().map(|ellipses| {
+        let (mut lo, mut hi) = (lo, hi);
+        for (e, (_, tip)) in ellipses.iter().zip(&robots) {
+            let [x, y] = plane.project(tip);
+            let [hx, hy] = e.half_extents();
+            lo = [lo[0].min(x - hx), lo[1].min(y - hy)];
+            hi = [hi[0].max(x + hx), hi[1].max(y + hy)];
+        }
+        ([lo[0] - pad, lo[1] - pad], [hi[0] + pad, hi[1] + pad])
+    });
+    let span = |i: usize| {
+        bounds
+            .iter()
+            .map(|(lo, hi)| hi[i] - lo[i])
+            .fold(0.0, f64::max)
+    };
+    let (plot_w, plot_h) = fit_box(span(0), span(1), 400.0, 400.0);
     let (left, top, gap) = (70.0, 50.0, 80.0);
     let legend_rows = picture.poses.len() + 2;
     let height = top + plot_h + 56.0 + 18.0 * legend_rows as f64 + 8.0;
-    let mut doc = Document::new(left + 2.0 * plot_w + gap + 24.0, height);
+    // Legend lines run up to about 84 characters of 12 px text.
+    let width = (left + 2.0 * plot_w + gap + 24.0).max(left + 20.0 + 84.0 * 7.0);
+    let mut doc = Document::new(width, height);
     doc.text(
         left,
         24.0,
@@ -167,30 +222,22 @@ pub fn ellipsoid_figure(picture: &EllipsoidPicture<'_>) -> Result<String, Figure
     ];
     for (panel, (kind, heading)) in kinds.iter().enumerate() {
         let x0 = left + panel as f64 * (plot_w + gap);
+        let (lo, hi) = bounds[panel];
         let view = View::fit(plane, lo, hi, x0, top, plot_w, plot_h);
         let clip = format!("panel-{kind}");
         doc.text(x0, top - 8.0, heading, "font-size=\"13\" fill=\"#111\"");
         view.clip_path(&mut doc, &clip);
         view.axes(&mut doc);
         doc.raw(&format!("<g clip-path=\"url(#{clip})\">"));
-        for (i, (c, tip)) in robots.iter().enumerate() {
+        for (i, (e, (_, tip))) in shadows[panel].iter().zip(&robots).enumerate() {
             let colour = PALETTE[i % PALETTE.len()];
             draw_robot(&mut doc, &view, chain, &picture.poses[i], colour);
-            let axes = if panel == 0 {
-                c.velocity_ellipsoid()
-            } else {
-                c.force_ellipsoid()
-            };
-            let cap = 4.0 * size / scales[panel];
-            let e = shadow(&axes, picture.task, plane, cap);
             let (cx, cy) = view.project(tip);
-            let rx = (e.major * scales[panel] * view.scale).max(0.8);
-            let ry = (e.minor * scales[panel] * view.scale).max(0.8);
             doc.ellipse(
                 cx,
                 cy,
-                rx,
-                ry,
+                (e.major * view.scale).max(0.8),
+                (e.minor * view.scale).max(0.8),
                 -e.angle.to_degrees(),
                 &format!(
                     "fill=\"{colour}\" fill-opacity=\"0.18\" stroke=\"{colour}\" stroke-width=\"1.8\" class=\"{kind}\""

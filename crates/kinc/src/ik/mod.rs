@@ -221,6 +221,15 @@ fn joint_label(chain: &Chain, variable: usize) -> String {
     format!("{} ({})", variable + 1, chain.variables[variable].name)
 }
 
+/// How closely a relation holds, for its description: "exactly" or "within 1.2e-4 rad".
+fn within(deviation: f64, unit: &str) -> String {
+    if deviation == 0.0 {
+        "exactly".to_string()
+    } else {
+        format!("within {deviation:.1e} {unit}")
+    }
+}
+
 fn labels(chain: &Chain, variables: &[usize]) -> String {
     variables
         .iter()
@@ -273,10 +282,10 @@ fn planar(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
     let deviation = idealize_planar(&mut ideal, &normal, false);
     let all: Vec<usize> = (0..n).collect();
     let relations = vec![format!(
-        "every revolute axis of joints {} is parallel to {:?} and every prismatic axis lies in its plane, within {:.1e} rad",
+        "joints {} move in the plane normal to {:?} (revolute axes along it, prismatic axes across it), {}",
         labels(chain, &all),
         normal.as_slice(),
-        deviation
+        within(deviation, "rad")
     )];
     if n > 3 || (n == 3 && ideal.lines[2].kind != MotionKind::Rotate) {
         let mut analysis = Analysis::numeric(
@@ -398,10 +407,10 @@ fn scara(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         class: Some(Class::Scara),
         task: classes::scara_task(&normal),
         relations: vec![format!(
-            "joints {} move about or along parallel axes {:?}, within {:.1e} rad",
+            "joints {} move about or along parallel axes {:?}, {}",
             labels(chain, &all),
             normal.as_slice(),
-            deviation
+            within(deviation, "rad")
         )],
         deviation,
         free: None,
@@ -459,8 +468,9 @@ fn three(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         (
             worst,
             format!(
-                "joints {} are parallel, within {worst:.1e} rad",
-                labels(chain, set)
+                "joints {} are parallel, {}",
+                labels(chain, set),
+                within(worst, "rad")
             ),
         )
     } else {
@@ -470,8 +480,9 @@ fn three(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
         (
             worst,
             format!(
-                "joints {} meet at {at}, within {worst:.1e} m",
-                labels(chain, set)
+                "joints {} meet at {at}, {}",
+                labels(chain, set),
+                within(worst, "m")
             ),
         )
     };
@@ -521,8 +532,9 @@ fn pan_pitch(chain: &Chain, zero: &ZeroPose) -> Option<Analysis> {
     let plan = classes::plan(b, &g, &ideal, None, false);
     let mut relations = vec![
         format!(
-            "joints {} are parallel, within {deviation:.1e} rad",
-            labels(chain, &[1, 2, 3])
+            "joints {} are parallel, {}",
+            labels(chain, &[1, 2, 3]),
+            within(deviation, "rad")
         ),
         format!(
             "joint {} is not parallel to them{}",
@@ -709,8 +721,9 @@ fn six(chain: &Chain, zero: &ZeroPose, free: Option<usize>) -> Option<Analysis> 
                 deviation = deviation.max(worst);
                 let vars: Vec<usize> = set.iter().map(|&j| variable_of(j)).collect();
                 relations.push(format!(
-                    "joints {} are parallel, within {worst:.1e} rad",
-                    labels(chain, &vars)
+                    "joints {} are parallel, {}",
+                    labels(chain, &vars),
+                    within(worst, "rad")
                 ));
             }
             for set in pattern.intersect {
@@ -726,11 +739,12 @@ fn six(chain: &Chain, zero: &ZeroPose, free: Option<usize>) -> Option<Analysis> 
                     point
                 };
                 relations.push(format!(
-                    "joints {} meet at [{:.4}, {:.4}, {:.4}], within {worst:.1e} m",
+                    "joints {} meet at [{:.4}, {:.4}, {:.4}], {}",
                     labels(chain, &vars),
                     point.x,
                     point.y,
-                    point.z
+                    point.z,
+                    within(worst, "m")
                 ));
             }
             let g = Geometry::new(&ideal, free_line);
