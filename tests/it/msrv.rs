@@ -7,7 +7,10 @@ use serde_json::Value;
 fn parse_version(text: &str) -> Vec<u64> {
     let mut parts: Vec<u64> = text
         .split('.')
-        .map(|part| part.parse().unwrap_or_else(|_| panic!("rust-version `{text}`")))
+        .map(|part| {
+            part.parse()
+                .unwrap_or_else(|_| panic!("rust-version `{text}`"))
+        })
         .collect();
     parts.resize(3, 0);
     parts
@@ -52,7 +55,10 @@ fn no_locked_dependency_needs_a_newer_rust_than_the_workspace_declares() {
         .filter_map(|package| {
             let needs = package["rust_version"].as_str()?;
             (parse_version(needs) > parse_version(&declared)).then(|| {
-                format!("{} {} needs Rust {needs}", package["name"], package["version"])
+                format!(
+                    "{} {} needs Rust {needs}",
+                    package["name"], package["version"]
+                )
             })
         })
         .collect();
@@ -81,7 +87,10 @@ fn every_workspace_crate_declares_the_workspace_rust_version() {
         .filter(|package| package["rust_version"].as_str() != Some(declared.as_str()))
         .map(|package| format!("{}: {}", package["name"], package["rust_version"]))
         .collect();
-    assert!(different.is_empty(), "not rust-version {declared}: {different:#?}");
+    assert!(
+        different.is_empty(),
+        "not rust-version {declared}: {different:#?}"
+    );
 }
 
 #[test]

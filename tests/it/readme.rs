@@ -50,7 +50,8 @@ fn every_rust_block_is_a_file_of_the_demo_crate() {
 
 #[test]
 fn dependency_blocks_name_this_repository_and_existing_crates() {
-    let manifest = std::fs::read_to_string(workspace_root().join("Cargo.toml")).expect("Cargo.toml");
+    let manifest =
+        std::fs::read_to_string(workspace_root().join("Cargo.toml")).expect("Cargo.toml");
     let repository = manifest
         .lines()
         .find_map(|line| line.strip_prefix("repository = "))

@@ -155,7 +155,10 @@ pub fn shown_path(path: &Path) -> String {
 /// Writes a file, creating its folder (and saying so on standard error) when missing, or
 /// fails with a usage error naming it.
 pub fn write(path: &Path, contents: &str) -> Result<(), Failure> {
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty() && !d.exists()) {
+    if let Some(dir) = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty() && !d.exists())
+    {
         std::fs::create_dir_all(dir)
             .map_err(|e| Failure::Usage(format!("cannot create {}: {e}", dir.display())))?;
         eprintln!("created folder {}", dir.display());

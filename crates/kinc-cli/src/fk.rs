@@ -28,7 +28,8 @@ struct FkReport {
     pose: Vec<Vec<Num>>,
     position: Vec<Num>,
     q: Vec<Num>,
-    quaternion: Vec<Num>,
+    /// The rotation as a unit quaternion, in the order x, y, z, w (as `--pose` takes it).
+    quaternion_xyzw: Vec<Num>,
     rpy: Vec<Num>,
 }
 
@@ -43,7 +44,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         pose: pose.to_matrix().iter().map(|row| nums(*row)).collect(),
         position: nums(pose.translation.iter().copied()),
         q: nums(q),
-        quaternion: nums(pose.to_isometry().rotation.coords.iter().copied()),
+        quaternion_xyzw: nums(pose.to_isometry().rotation.coords.iter().copied()),
         rpy: nums(geom::to_rpy(&pose.rotation)),
     };
     output::print(&report, a.format.format)
@@ -55,7 +56,7 @@ impl fmt::Display for FkReport {
         writeln!(f, "q         {}", text_nums(&self.q))?;
         writeln!(f, "position  {} m", text_nums(&self.position))?;
         writeln!(f, "rpy       {} rad", text_nums(&self.rpy))?;
-        writeln!(f, "quat xyzw {}", text_nums(&self.quaternion))?;
+        writeln!(f, "quat xyzw {}", text_nums(&self.quaternion_xyzw))?;
         writeln!(f, "pose")?;
         for row in &self.pose {
             writeln!(f, "  {}", text_nums(row))?;

@@ -38,13 +38,14 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         None if a.name.is_some() => return Err(Failure::Usage("--name needs --chain".into())),
         None => Selection::Principal,
     };
-    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection)
-        .map_err(|e| match e {
+    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection).map_err(
+        |e| match e {
             SelectionError::TypeName { name } => {
                 Failure::Usage(format!("--name `{name}` is not a Rust type name"))
             }
             e => Failure::Usage(e.to_string()),
-        })?;
+        },
+    )?;
     match &a.output {
         Some(path) if a.check => check(path, &generated.code),
         Some(path) => args::write(path, &generated.code),
@@ -75,8 +76,6 @@ fn check(path: &Path, generated: &str) -> Result<(), Failure> {
             .context_radius(3)
             .header(&shown, &format!("{shown} (generated now)"))
     );
-    eprintln!(
-        "error: {shown} is stale: regenerate it with the same command without --check"
-    );
+    eprintln!("error: {shown} is stale: regenerate it with the same command without --check");
     Err(Failure::Reported)
 }

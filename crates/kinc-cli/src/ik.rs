@@ -140,6 +140,12 @@ fn pose(text: &str) -> Result<Frame, Failure> {
     if q.norm() < 1e-9 {
         return Err(Failure::Usage("--pose: the quaternion is zero".into()));
     }
+    if (q.norm() - 1.0).abs() > 1e-6 {
+        eprintln!(
+            "note: --pose: the quaternion has norm {:.6}; using it divided by its norm",
+            q.norm()
+        );
+    }
     let iso = nalgebra::Isometry3::from_parts(
         Translation3::new(x, y, z),
         UnitQuaternion::from_quaternion(q),

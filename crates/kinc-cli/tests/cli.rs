@@ -329,7 +329,7 @@ fn ik_round_trip(file: &str, q: &[f64], free: Option<&str>) -> Vec<Vec<f64>> {
     let (pose, report) = fk(file, q);
     let (argument, quaternion) = pose_argument(&pose);
     // The hand conversion agrees with the quaternion fk reports (up to sign).
-    let reported = numbers(&report["quaternion"]);
+    let reported = numbers(&report["quaternion_xyzw"]);
     let dot: f64 = quaternion.iter().zip(&reported).map(|(a, b)| a * b).sum();
     assert!(
         (dot.abs() - 1.0).abs() < 1e-12,
@@ -666,4 +666,108 @@ fn xacro_files_expand_validate_and_report_with_notes() {
     );
     // A malformed option is a usage error.
     kinc(&["validate", ur, "--arg", "novalue"]).expect_code(2, "bad --arg");
+}
+
+#[test]
+fn generate_check_passes_a_fresh_file_and_diffs_a_stale_one() {
+    let path = temp_path("check.rs");
+    let out = path.to_str().expect("a UTF-8 temp path");
+    kinc(&["generate", "robots/planar_2r.yaml", "-o", out]).expect_code(0, "generate -o");
+    let fresh = kinc(&["generate", "robots/planar_2r.yaml", "-o", out, "--check"]);
+    let fresh = fresh.expect_code(0, "--check of a fresh file");
+    assert!(fresh.stdout.is_empty(), "{}", fresh.stdout());
+    // `./robots/…` names the same file: the header does not change with how the path is typed.
+    kinc(&["generate", "./robots/planar_2r.yaml", "-o", out, "--check"])
+        .expect_code(0, "--check with ./ in the robot path");
+
+    let text = std::fs::read_to_string(&path).expect("the generated file");
+    std::fs::write(
+        &path,
+        text.replace("pub struct Planar2r;", "pub struct Old;"),
+    )
+    .expect("edit the file");
+    let stale = kinc(&["generate", "robots/planar_2r.yaml", "-o", out, "--check"]);
+    let stale = stale.expect_code(1, "--check of a stale file");
+    let diff = stale.stdout();
+    assert!(
+        diff.contains("-pub struct Old;") && diff.contains("+pub struct Planar2r;"),
+        "{diff}"
+    );
+    assert!(stale.stderr.contains("is stale"), "{}", stale.stderr);
+    let after = std::fs::read_to_string(&path).expect("the file");
+    assert!(after.contains("pub struct Old;"), "--check wrote the file");
+    let _ = std::fs::remove_file(&path);
+
+    let missing = kinc(&["generate", "robots/planar_2r.yaml", "--check"]);
+    missing.expect_code(2, "--check without -o");
+}
+
+#[test]
+fn schema_output_and_init_write_a_working_starter() {
+    let dir = temp_path("init");
+    let _ = std::fs::remove_dir_all(&dir);
+    let shown = dir.to_str().expect("a UTF-8 temp path");
+    let run = kinc(&["init", "my_arm", "--dir", shown]).expect_code(0, "kinc init");
+    assert!(run.stderr.contains("created folder"), "{}", run.stderr);
+    let robot = dir.join("my_arm.yaml");
+    let text = std::fs::read_to_string(&robot).expect("kinc init wrote my_arm.yaml");
+    assert!(
+        text.starts_with("# yaml-language-server: $schema=kinc-robot.schema.json\n"),
+        "{text}"
+    );
+    let schema =
+        std::fs::read_to_string(dir.join("kinc-robot.schema.json")).expect("the schema next to it");
+    let printed = kinc(&["schema"]).expect_code(0, "kinc schema");
+    assert_eq!(schema, printed.stdout());
+    let robot_path = robot.to_str().expect("a UTF-8 path");
+    kinc(&["validate", robot_path]).expect_code(0, "the starter validates");
+    let info = kinc(&["info", robot_path, "--format", "json"]).json("info of the starter");
+    assert_eq!(info["chains"][0]["ik"]["method"], "closed-form", "{info}");
+    // Never overwrites a robot file.
+    let again = kinc(&["init", "my_arm", "--dir", shown]).expect_code(2, "init twice");
+    assert!(again.stderr.contains("exists already"), "{}", again.stderr);
+    kinc(&["init", "not a name", "--dir", shown]).expect_code(2, "a bad name");
+
+    let out = dir.join("schemas/robot.schema.json");
+    let written = kinc(&["schema", "-o", out.to_str().expect("a UTF-8 path")]);
+    let written = written.expect_code(0, "kinc schema -o");
+    assert!(
+        written.stderr.contains("$schema=robot.schema.json"),
+        "{}",
+        written.stderr
+    );
+    assert_eq!(
+        std::fs::read_to_string(&out).expect("schema -o wrote the file"),
+        printed.stdout()
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_main_chain_of_a_urdf_with_a_base_leaf_is_the_arm() {
+    // ROS-Industrial URDFs hang a fixed `base` frame off the root next to the arm.
+    let file = "tests/data/urdf/abb_irb2400.urdf";
+    let info = kinc(&["info", file, "--format", "json"]).json("info irb2400");
+    assert_eq!(info["main_chain"]["tip"], "tool0", "{info}");
+    assert_eq!(
+        info["main_chain"]["why"], "the root-to-leaf chain with the most joints",
+        "{info}"
+    );
+    let text = kinc(&["info", file]).expect_code(0, "info text");
+    assert!(text.stdout().contains("main   "), "{}", text.stdout());
+    kinc(&["fk", file, "--q", "0,0,0,0,0,0"]).expect_code(0, "fk without --chain");
+}
+
+#[test]
+fn info_says_exactly_for_ideal_geometry() {
+    let text = kinc(&["info", "robots/planar_2r.yaml"]).expect_code(0, "info planar_2r");
+    let out = text.stdout();
+    assert!(!out.contains("0.0e0"), "{out}");
+    assert!(out.contains("exactly"), "{out}");
+    let numeric = kinc(&["info", "robots/xarm6.yaml"]).expect_code(0, "info xarm6");
+    assert!(
+        !numeric.stdout().contains("numeric (numeric)"),
+        "{}",
+        numeric.stdout()
+    );
 }
