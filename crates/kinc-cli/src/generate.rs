@@ -69,7 +69,7 @@ fn check(path: &Path, generated: &str) -> Result<(), Failure> {
         return Ok(());
     }
     let shown = path.display().to_string();
-    let diff = similar::TextDiff::from_lines(&committed, generated);
+    let diff = similar::TextDiff::from_lines(committed.as_str(), generated);
     say_raw!(
         "{}",
         diff.unified_diff()
