@@ -6,6 +6,8 @@ mod generated;
 mod hostile;
 mod ik;
 mod ik_cases;
+mod msrv;
+mod readme;
 mod request;
 mod robots;
 mod schema;
