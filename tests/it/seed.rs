@@ -7,7 +7,7 @@ use kinc::model::Model;
 use kinc::{eval, geom::Frame};
 use kinc_analysis::conditioning::{Conditioning, TaskSpace, encoder_tick};
 use kinc_analysis::plot::{self, EllipsoidPicture, WorkspacePicture};
-use kinc_analysis::redundancy::{self, SelfMotionEnd, SelfMotionOptions};
+use kinc_analysis::redundancy::{self, Inversion, SelfMotionEnd, SelfMotionOptions};
 use kinc_analysis::vision::{self, CameraView, planar};
 use kinc_analysis::workspace::{self, Options, Plane};
 use kinc_tests::{random_configuration, rng, robot_files, workspace_root};
@@ -245,6 +245,128 @@ fn three_r_self_motion_manifold_of_figure_4_25() {
     let reachable = |o: f64| (target.0 - o.cos()).hypot(target.1 - o.sin()) <= 2.0 + 1e-9;
     assert!(reachable(lo) && reachable(hi));
     assert!(!reachable(lo - 0.05) && !reachable(hi + 0.05), "{lo} {hi}");
+    // The endpoint drift, evaluated afresh by forward kinematics, and the figure's poses.
+    assert!(path.drift(&chain, TaskSpace::Planar) < 1e-9);
+    let svg = plot::self_motion_figure(&plot::SelfMotionPicture {
+        title: "Figure 4.25".into(),
+        chain: &chain,
+        path: &path,
+        plane: Plane::Xy,
+        poses: 10,
+    });
+    check_svg(&svg, "polyline", 10 + 2, "10 arms and the traces of the 2 elbows");
+}
+
+#[test]
+fn equations_4_18_and_4_19_determinant_and_inverse_velocity() {
+    let chain = chain("planar_2r");
+    let mut r = rng(419);
+    for _ in 0..100 {
+        let q = random_configuration(&chain, &mut r);
+        let (c1, c12, s2) = (q[0].cos(), (q[0] + q[1]).cos(), q[1].sin());
+        let c = Conditioning::at(&chain, &q, TaskSpace::Planar).expect("ok");
+        // Eq. 4.18: det J = l1 l2 s2, signed: positive with the elbow bent one way.
+        let det = c.determinant().expect("square");
+        assert!(close(det, s2, 1e-12), "{q:?}: {det}");
+        assert!(close(c.manipulability(), det.abs(), 1e-15));
+        // Eq. 4.19: θ̇ = J⁻¹[1, 0]ᵀ = [l2c12, -l1c1 - l2c12] / (l1 l2 s2).
+        let v = redundancy::joint_velocity(&c.jacobian, &[1.0, 0.0]).expect("finite");
+        if s2.abs() > 0.05 {
+            assert_eq!(v.inversion, Inversion::Inverse);
+            assert!(close(v.qdot[0], c12 / s2, 1e-9) && close(v.qdot[1], -(c1 + c12) / s2, 1e-9));
+            assert!(close(v.achieved[0], 1.0, 1e-9) && close(v.achieved[1], 0.0, 1e-9));
+        }
+    }
+    // Fully extended (θ2 = 0) J⁻¹ does not exist and Eq. 4.19 asks for infinite joint speeds;
+    // the damped pseudoinverse stays bounded and makes only the part of v the arm can make.
+    let c = Conditioning::at(&chain, &[0.0, 0.0], TaskSpace::Planar).expect("ok");
+    assert_eq!(c.determinant(), Some(0.0));
+    let v = redundancy::joint_velocity(&c.jacobian, &[0.0, 1.0]).expect("finite");
+    assert!(matches!(v.inversion, Inversion::Damped { .. }));
+    assert!(v.qdot.iter().all(|x| x.is_finite() && x.abs() < 1.0));
+    assert!(close(v.achieved[1], 1.0, 1e-3));
+    let radial = redundancy::joint_velocity(&c.jacobian, &[-1.0, 0.0]).expect("finite");
+    assert!(radial.qdot.norm() < 1e-12, "no joint velocity withdraws the extended arm");
+}
+
+#[test]
+fn exercise_10_gaze_right_pseudoinverse() {
+    // θ_gaze = θ_base + θ_eye: J = [1 1] over (θ_base, θ_eye), J# = [1/2, 1/2]ᵀ. Roger's
+    // world → left eye chain has the base's x and y as well, which do not turn the gaze.
+    let model = model("roger");
+    let chain = model.chain("world", "left_eye").expect("chain");
+    let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(
+        names,
+        ["mobile_base_x", "mobile_base_y", "mobile_base_theta", "left_eye_pan"]
+    );
+    let gaze: TaskSpace = "gaze".parse().expect("a task");
+    let mut r = rng(10);
+    for _ in 0..20 {
+        let q = random_configuration(&chain, &mut r);
+        let c = Conditioning::at(&chain, &q, gaze).expect("ok");
+        assert_eq!(c.jacobian.shape(), (1, 4));
+        assert!((&c.jacobian - DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 1.0])).norm() < 1e-12);
+        assert_eq!(c.rank, 1);
+        assert!(c.is_redundant() && !c.is_singular());
+        let pinv = redundancy::right_pseudoinverse(&c.jacobian).expect("full rank");
+        assert!((pinv - DMatrix::from_column_slice(4, 1, &[0.0, 0.0, 0.5, 0.5])).norm() < 1e-12);
+        let dq = redundancy::joint_velocity(&c.jacobian, &[0.2]).expect("finite");
+        assert_eq!(dq.inversion, Inversion::RightPseudoinverse);
+        assert!(close(dq.qdot[2], 0.1, 1e-12) && close(dq.qdot[3], 0.1, 1e-12));
+    }
+    // Rows chosen by name: x,y is the planar task; on the 3R arm J# = Jᵀ(JJᵀ)⁻¹ by the formula.
+    assert_eq!("x,y".parse::<TaskSpace>(), Ok(TaskSpace::Planar));
+    let three = chain("planar_3r");
+    let q = [0.4, 1.1, -0.7];
+    let c = Conditioning::at(&three, &q, "x,y".parse().expect("rows")).expect("ok");
+    let j = &c.jacobian;
+    let formula = j.transpose() * (j * j.transpose()).try_inverse().expect("regular");
+    let pinv = redundancy::right_pseudoinverse(j).expect("full rank");
+    assert!((pinv - formula).norm() < 1e-12);
+    assert!(c.is_redundant());
+}
+
+#[test]
+fn equation_4_27_is_not_a_unit_vector() {
+    // The chapter asks for θ̇ᵀθ̇ = 1, but its Eq. 4.27 is the cross product of the rows of J:
+    // its length is √det(JJᵀ). kinc's null space is the unit vector along it.
+    let chain = chain("planar_3r");
+    let q = [0.4, 1.1, -0.7];
+    let (s2, s3, s23) = (q[1].sin(), q[2].sin(), (q[1] + q[2]).sin());
+    let printed = DVector::from_vec(vec![s3, -s3 - s23, s2 + s23]);
+    let j = TaskSpace::Planar
+        .select(&eval::jacobian(&chain, &q))
+        .expect("6 rows");
+    let det = (&j * j.transpose()).determinant();
+    assert!(close(printed.norm(), det.sqrt(), 1e-12));
+    assert!(close(printed.norm(), 1.456002, 1e-6));
+    let null = redundancy::null_space(&j);
+    assert!(close(null.column(0).norm(), 1.0, 1e-12));
+    assert!(close(null.column(0).dot(&printed).abs(), printed.norm(), 1e-12));
+}
+
+#[test]
+fn figure_4_12_needs_atan2() {
+    // Figure 4.12 as printed, with tan⁻¹(y/x), for the target (−1, −1): the arm lands at (1, 1).
+    let chain = chain("planar_2r");
+    let (x, y) = (-1.0f64, -1.0f64);
+    let c2 = (x * x + y * y - 2.0) / 2.0;
+    let s2 = (1.0 - c2 * c2).sqrt();
+    let t2 = s2.atan2(c2);
+    let alpha = s2.atan2(1.0 + c2);
+    let printed = [(y / x).atan() - alpha, t2];
+    let tip = eval::fk(&chain, &printed).translation;
+    assert!(close(tip.x, 1.0, 1e-12) && close(tip.y, 1.0, 1e-12));
+    // kinc's planar-RR class uses atan2: both of its solutions reach (−1, −1).
+    let compiled = kinc::compile::CompiledChain::new(chain);
+    let target = Frame::translation(Vector3::new(x, y, 0.0));
+    let solutions = compiled.solver().solve(&target, None);
+    assert_eq!(solutions.len(), 2);
+    for s in &solutions {
+        let tip = eval::fk(&compiled.chain, &s.q).translation;
+        assert!(close(tip.x, x, 1e-12) && close(tip.y, y, 1e-12), "{:?}", s.q);
+    }
 }
 
 #[test]

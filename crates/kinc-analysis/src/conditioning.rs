@@ -47,14 +47,39 @@ pub enum TaskSpace {
     Position,
     /// Position of the tip in the base `x`-`y` plane: rows `x, y` (the seed's planar arms).
     Planar,
+    /// The tip's heading about the base `z` axis: the one row `ωz`. For a camera frame of
+    /// Roger this is the gaze direction of exercise 10, `θ_gaze = θ_base + θ_eye`.
+    Gaze,
+    /// Rows chosen by name (`x,y,wz`), in the order given.
+    Rows(TaskRows),
 }
 
 /// Names of the six rows of the geometric Jacobian.
 pub const ROW_NAMES: [&str; 6] = ["x", "y", "z", "wx", "wy", "wz"];
 
+/// Rows of the geometric Jacobian chosen by the user: each of `0..6` at most once, in the
+/// order given (what `x,y,wz` reads as).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct TaskRows {
+    rows: [usize; 6],
+    len: usize,
+}
+
+impl TaskRows {
+    /// The rows as indices into [`ROW_NAMES`].
+    pub fn as_slice(&self) -> &[usize] {
+        &self.rows[..self.len]
+    }
+}
+
 impl TaskSpace {
-    /// Every task space.
-    pub const ALL: [TaskSpace; 3] = [TaskSpace::Pose, TaskSpace::Position, TaskSpace::Planar];
+    /// The task spaces with a name.
+    pub const ALL: [TaskSpace; 4] = [
+        TaskSpace::Pose,
+        TaskSpace::Position,
+        TaskSpace::Planar,
+        TaskSpace::Gaze,
+    ];
 
     /// The rows of the 6×n geometric Jacobian the task keeps.
     ///
@@ -62,12 +87,16 @@ impl TaskSpace {
     /// use kinc_analysis::conditioning::TaskSpace;
     /// assert_eq!(TaskSpace::Planar.rows(), &[0, 1]);
     /// assert_eq!(TaskSpace::Pose.rows().len(), 6);
+    /// let rows: TaskSpace = "y,wz".parse().unwrap();
+    /// assert_eq!(rows.rows(), &[1, 5]);
     /// ```
-    pub fn rows(self) -> &'static [usize] {
+    pub fn rows(&self) -> &[usize] {
         match self {
             TaskSpace::Pose => &[0, 1, 2, 3, 4, 5],
             TaskSpace::Position => &[0, 1, 2],
             TaskSpace::Planar => &[0, 1],
+            TaskSpace::Gaze => &[5],
+            TaskSpace::Rows(rows) => rows.as_slice(),
         }
     }
 
@@ -76,20 +105,25 @@ impl TaskSpace {
     /// ```
     /// assert_eq!(kinc_analysis::conditioning::TaskSpace::Position.row_names(), ["x", "y", "z"]);
     /// ```
-    pub fn row_names(self) -> Vec<&'static str> {
+    pub fn row_names(&self) -> Vec<&'static str> {
         self.rows().iter().map(|&r| ROW_NAMES[r]).collect()
     }
 
-    /// The task space's name: `pose`, `position` or `planar` (what [`FromStr`] reads).
+    /// The task space's name: `pose`, `position`, `planar`, `gaze`, or its rows (`x,wz`):
+    /// what [`FromStr`] reads.
     ///
     /// ```
-    /// assert_eq!(kinc_analysis::conditioning::TaskSpace::Planar.as_str(), "planar");
+    /// use kinc_analysis::conditioning::TaskSpace;
+    /// assert_eq!(TaskSpace::Planar.name(), "planar");
+    /// assert_eq!("x,wz".parse::<TaskSpace>().unwrap().name(), "x,wz");
     /// ```
-    pub fn as_str(self) -> &'static str {
+    pub fn name(&self) -> String {
         match self {
-            TaskSpace::Pose => "pose",
-            TaskSpace::Position => "position",
-            TaskSpace::Planar => "planar",
+            TaskSpace::Pose => "pose".into(),
+            TaskSpace::Position => "position".into(),
+            TaskSpace::Planar => "planar".into(),
+            TaskSpace::Gaze => "gaze".into(),
+            TaskSpace::Rows(_) => self.row_names().join(","),
         }
     }
 
@@ -102,7 +136,7 @@ impl TaskSpace {
     /// assert_eq!(planar.shape(), (2, 2));
     /// assert_eq!(planar[(1, 1)], 11.0);
     /// ```
-    pub fn select(self, jacobian: &DMatrix<f64>) -> Result<DMatrix<f64>, ConditioningError> {
+    pub fn select(&self, jacobian: &DMatrix<f64>) -> Result<DMatrix<f64>, ConditioningError> {
         if jacobian.nrows() != 6 {
             return Err(ConditioningError::NotGeometric {
                 rows: jacobian.nrows(),
@@ -134,21 +168,40 @@ impl TaskSpace {
 
 impl fmt::Display for TaskSpace {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
+        f.write_str(&self.name())
     }
 }
 
 impl FromStr for TaskSpace {
     type Err = ConditioningError;
 
-    /// Parses `pose`, `position` or `planar`.
+    /// Parses `pose`, `position`, `planar`, `gaze`, or comma-separated row names (`x,y`,
+    /// `z,wx`). Rows that are exactly those of a named task are that task (`x,y` is `planar`,
+    /// `wz` is `gaze`).
     fn from_str(s: &str) -> Result<TaskSpace, ConditioningError> {
-        TaskSpace::ALL
+        if let Some(named) = TaskSpace::ALL.into_iter().find(|t| t.name() == s) {
+            return Ok(named);
+        }
+        let mut rows = TaskRows {
+            rows: [0; 6],
+            len: 0,
+        };
+        for part in s.split(',').map(str::trim) {
+            let Some(row) = ROW_NAMES.iter().position(|&name| name == part) else {
+                return Err(ConditioningError::UnknownTask { name: s.to_string() });
+            };
+            if rows.as_slice().contains(&row) {
+                return Err(ConditioningError::RepeatedTaskRow {
+                    row: ROW_NAMES[row],
+                });
+            }
+            rows.rows[rows.len] = row;
+            rows.len += 1;
+        }
+        Ok(TaskSpace::ALL
             .into_iter()
-            .find(|t| t.as_str() == s)
-            .ok_or_else(|| ConditioningError::UnknownTask {
-                name: s.to_string(),
-            })
+            .find(|t| t.rows() == rows.as_slice())
+            .unwrap_or(TaskSpace::Rows(rows)))
     }
 }
 
@@ -360,6 +413,23 @@ impl Conditioning {
         }
     }
 
+    /// The signed determinant `det J` of a square `J` (Equation 4.18: `l₁l₂ sin θ₂` for the
+    /// planar 2R arm), `None` otherwise. Its magnitude is the manipulability; its sign tells the
+    /// two elbow configurations of a 2R arm apart (positive for `0 < θ₂ < π`), and in general
+    /// which side of the singular surface `det J = 0` the configuration is on.
+    ///
+    /// ```
+    /// let j = nalgebra::DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+    /// let c = kinc_analysis::conditioning::Conditioning::new(&j).unwrap();
+    /// assert_eq!(c.determinant(), Some(6.0));
+    /// let wide = nalgebra::DMatrix::from_row_slice(1, 2, &[1.0, 1.0]);
+    /// assert_eq!(kinc_analysis::conditioning::Conditioning::new(&wide).unwrap().determinant(), None);
+    /// ```
+    pub fn determinant(&self) -> Option<f64> {
+        let (m, n) = self.jacobian.shape();
+        (m == n).then(|| self.jacobian.clone().lu().determinant() + 0.0)
+    }
+
     /// The condition number `σ₁/σₘ` of `J` (≥ 1), or `f64::INFINITY` at a singularity.
     ///
     /// ```
@@ -552,10 +622,18 @@ pub enum ConditioningError {
         got: usize,
     },
     /// An unknown task name.
-    #[error("unknown task `{name}` (expected pose, position or planar)")]
+    #[error(
+        "unknown task `{name}` (expected pose, position, planar, gaze, or rows from x, y, z, wx, wy, wz such as x,y)"
+    )]
     UnknownTask {
         /// The name given.
         name: String,
+    },
+    /// A task row named twice.
+    #[error("the task names row {row} twice")]
+    RepeatedTaskRow {
+        /// The row.
+        row: &'static str,
     },
     /// The eigen or singular value decomposition did not converge.
     #[error("the decomposition of the Jacobian did not converge")]

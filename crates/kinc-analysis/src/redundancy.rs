@@ -237,6 +237,104 @@ pub fn resolve(
     Ok(&pinv * rdot + projector * q0)
 }
 
+/// How [`joint_velocity`] inverted the task Jacobian.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Inversion {
+    /// `J` is square and regular: `q̇ = J⁻¹v` (Equation 4.19).
+    Inverse,
+    /// `J` has fewer rows than columns and full row rank: `q̇ = J#v` with the right
+    /// pseudoinverse `J# = Jᵀ(JJᵀ)⁻¹` (Equation 4.28), the smallest `q̇` that makes `v`.
+    RightPseudoinverse,
+    /// `J` has lost rank, or has more rows than columns: the damped pseudoinverse
+    /// `q̇ = Jᵀ(JJᵀ + λ²I)⁻¹v`, which makes `v` only approximately (see
+    /// [`JointVelocity::achieved`]) but stays bounded.
+    Damped {
+        /// `λ` ([`tolerance::VELOCITY_DAMPING`]).
+        damping: f64,
+    },
+}
+
+/// The joint velocity for a task velocity ([`joint_velocity`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointVelocity {
+    /// `q̇`, one entry per joint variable.
+    pub qdot: DVector<f64>,
+    /// How `J` was inverted.
+    pub inversion: Inversion,
+    /// The task velocity `Jq̇` this joint velocity makes (the one asked for, but for
+    /// [`Inversion::Damped`]).
+    pub achieved: DVector<f64>,
+}
+
+/// The joint velocity that makes task velocity `v` (Equation 4.19, exercise 5(a)i): `J⁻¹v`
+/// where `J` is square and regular, `J#v` where it is redundant (fewer rows than columns,
+/// full row rank), and the damped pseudoinverse otherwise.
+///
+/// ```
+/// use kinc_analysis::redundancy::{Inversion, joint_velocity};
+/// use nalgebra::DMatrix;
+/// let j = DMatrix::from_row_slice(2, 2, &[0.0, -2.0, 3.0, 0.0]);
+/// let q = joint_velocity(&j, &[1.0, 0.0]).unwrap();
+/// assert_eq!(q.inversion, Inversion::Inverse);
+/// assert!((q.qdot[1] + 0.5).abs() < 1e-15);
+/// let singular = DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 0.0, 0.0]);
+/// let q = joint_velocity(&singular, &[0.0, 1.0]).unwrap();
+/// assert!(matches!(q.inversion, Inversion::Damped { .. }));
+/// assert!(q.qdot.norm() < 1e-12); // no joint velocity moves the tip along y here
+/// ```
+pub fn joint_velocity(
+    j: &DMatrix<f64>,
+    task_velocity: &[f64],
+) -> Result<JointVelocity, RedundancyError> {
+    check_finite(j)?;
+    let (m, n) = j.shape();
+    if task_velocity.len() != m {
+        return Err(RedundancyError::WrongLength {
+            what: "task velocity",
+            expected: m,
+            got: task_velocity.len(),
+        });
+    }
+    if task_velocity.iter().any(|v| !v.is_finite()) {
+        return Err(RedundancyError::NotFinite);
+    }
+    let v = DVector::from_column_slice(task_velocity);
+    let sigma = j.singular_values();
+    let rank = sigma.iter().filter(|&&s| s > zero(&sigma)).count();
+    let exact = if rank < m {
+        None
+    } else if m == n {
+        j.clone()
+            .lu()
+            .solve(&v)
+            .map(|qdot| (qdot, Inversion::Inverse))
+    } else if m < n {
+        right_pseudoinverse(j)
+            .ok()
+            .map(|pinv| (pinv * &v, Inversion::RightPseudoinverse))
+    } else {
+        None
+    };
+    let (qdot, inversion) = match exact {
+        Some(found) => found,
+        None => {
+            let damping = tolerance::VELOCITY_DAMPING;
+            let damped = j * j.transpose() + DMatrix::identity(m, m) * (damping * damping);
+            let y = damped
+                .cholesky()
+                .ok_or(RedundancyError::NoConvergence)?
+                .solve(&v);
+            (j.transpose() * y, Inversion::Damped { damping })
+        }
+    };
+    let achieved = j * &qdot;
+    Ok(JointVelocity {
+        qdot,
+        inversion,
+        achieved,
+    })
+}
+
 /// Why a redundancy computation failed.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -343,6 +441,27 @@ pub struct SelfMotion {
     pub max_error: f64,
     /// Why tracing stopped.
     pub end: SelfMotionEnd,
+}
+
+impl SelfMotion {
+    /// The endpoint drift along the path: the largest task error of any of its
+    /// configurations against [`SelfMotion::target`], evaluated afresh by forward kinematics
+    /// (m, or rad for orientation rows).
+    ///
+    /// ```
+    /// use kinc_analysis::{conditioning::TaskSpace, redundancy};
+    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_3r.yaml")).unwrap();
+    /// let model = kinc::front::load_str("planar_3r.yaml", &text).model.unwrap();
+    /// let chain = model.main_chain().unwrap();
+    /// let path = redundancy::self_motion(&chain, &[0.5, 1.0, 1.0], TaskSpace::Planar, Default::default()).unwrap();
+    /// assert!(path.drift(&chain, TaskSpace::Planar) < 1e-9);
+    /// ```
+    pub fn drift(&self, chain: &Chain, task: TaskSpace) -> f64 {
+        self.configurations
+            .iter()
+            .map(|q| task_error(chain, q, &self.target, task).norm())
+            .fold(0.0, f64::max)
+    }
 }
 
 /// Traces the self-motion manifold through `q0` (Section 4.8, Figure 4.25): steps along the

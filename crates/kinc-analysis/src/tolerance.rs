@@ -35,6 +35,12 @@ pub const SELF_MOTION_CONVERGED: f64 = 1e-12;
 /// A corrected self-motion step whose task error is below this is on the task.
 pub const SELF_MOTION_ACCEPT: f64 = 1e-9;
 
+/// The damping `λ` of the damped pseudoinverse `Jᵀ(JJᵀ + λ²I)⁻¹` that turns a task velocity
+/// into joint velocities where `J` has lost rank (units of `J`: m/rad for a position row).
+/// Directions the arm can move in with singular values much above `λ` are followed almost
+/// exactly; near-singular ones are given up rather than demanding unbounded joint speeds.
+pub const VELOCITY_DAMPING: f64 = 0.01;
+
 /// A null-space direction shorter than this (after projecting the previous direction) is
 /// replaced by a basis vector.
 pub const NULL_DIRECTION: f64 = 1e-9;

@@ -1,5 +1,7 @@
-//! `kinc analyze FILE [--chain B:T] [--q ...] [--task pose|position|planar]`: kinematic
-//! conditioning at one configuration (seed chapter, Sections 4.7 and 4.8).
+//! `kinc analyze FILE [--chain B:T] [--q ...] [--task pose|position|planar|gaze|x,y,...]
+//! [--velocity V1,...]`: kinematic conditioning at one configuration (seed chapter, Sections
+//! 4.7 and 4.8), the inverse or pseudoinverse of the task Jacobian, and the joint velocity for
+//! a task velocity.
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
@@ -7,7 +9,7 @@ use crate::output::{self, AxisReport, FormatArg, Num, nums, plural, shown, shown
 use kinc::eval;
 use kinc::geom;
 use kinc_analysis::conditioning::{Conditioning, TaskSpace, encoder_tick};
-use kinc_analysis::redundancy;
+use kinc_analysis::redundancy::{self, Inversion};
 use serde::Serialize;
 use std::fmt;
 
@@ -20,10 +22,15 @@ pub struct Args {
     /// allowed [default: 0, or the nearest limit].
     #[arg(long, value_name = "V1,V2,...", allow_hyphen_values = true)]
     q: Option<String>,
-    /// Task rows: pose (6), position (3) or planar (x, y) [default: planar for planar chains,
-    /// pose for 6+ variables, position otherwise].
-    #[arg(long)]
+    /// Task rows: pose (6), position (3), planar (x, y), gaze (wz: the heading about the base
+    /// z axis, exercise 10's gaze task) or rows chosen from x, y, z, wx, wy, wz such as x,y
+    /// [default: planar for planar chains, pose for 6+ variables, position otherwise].
+    #[arg(long, value_name = "TASK")]
     task: Option<TaskSpace>,
+    /// A task velocity (one value per task row) to compute joint velocities for: q̇ = J⁻¹v
+    /// where J is square and regular, J#v where it is redundant, damped otherwise.
+    #[arg(long, value_name = "V1,V2,...", allow_hyphen_values = true)]
+    velocity: Option<String>,
     /// An endpoint force (one value per task row) to compute joint torques τ = Jᵀf for.
     #[arg(long, value_name = "F1,F2,...", allow_hyphen_values = true)]
     force: Option<String>,
@@ -39,6 +46,8 @@ pub struct Args {
 struct AnalyzeReport {
     chain: String,
     condition_number: Num,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    determinant: Option<Num>,
     eigenvalues: Vec<Num>,
     eigenvectors: Vec<Vec<Num>>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -48,6 +57,8 @@ struct AnalyzeReport {
     jacobian: Vec<Vec<Num>>,
     manipulability: Num,
     null_space: Vec<Vec<Num>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pseudoinverse: Option<Pseudoinverse>,
     q: Vec<Num>,
     rank: usize,
     redundant: bool,
@@ -56,10 +67,12 @@ struct AnalyzeReport {
     singular: bool,
     singular_values: Vec<Num>,
     singularity_distance: Num,
-    task: &'static str,
+    task: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     torques: Option<Torques>,
     variables: Vec<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    velocity: Option<Velocity>,
     velocity_ellipsoid: Vec<AxisReport>,
     /// The chain's base frame, which the frames are in.
     #[serde(skip)]
@@ -71,6 +84,31 @@ struct AnalyzeReport {
 struct Torques {
     force: Vec<Num>,
     tau: Vec<Num>,
+}
+
+/// The inverse of a square regular task Jacobian, or the right pseudoinverse
+/// `J# = Jᵀ(JJᵀ)⁻¹` of one with fewer rows than columns and full row rank (Equation 4.28).
+#[derive(Debug, Serialize)]
+struct Pseudoinverse {
+    /// `inverse` or `right pseudoinverse`.
+    kind: &'static str,
+    /// Its rows, one per joint variable.
+    matrix: Vec<Vec<Num>>,
+}
+
+/// Joint velocities for a task velocity.
+#[derive(Debug, Serialize)]
+struct Velocity {
+    /// The task velocity `Jq̇` the joint velocities make.
+    achieved: Vec<Num>,
+    /// The damping `λ` of the damped pseudoinverse, when it was used.
+    damping: Option<Num>,
+    /// `inverse`, `right pseudoinverse` or `damped pseudoinverse`.
+    method: &'static str,
+    /// The joint velocities.
+    qdot: Vec<Num>,
+    /// The task velocity asked for.
+    task_velocity: Vec<Num>,
 }
 
 /// An encoder's resolution projected to Cartesian space.
@@ -119,6 +157,10 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         }
         None => None,
     };
+    let velocity = match request.velocity.as_deref() {
+        Some(text) => Some(velocity(&c.jacobian, text)?),
+        None => None,
+    };
     let null = redundancy::null_space(&c.jacobian);
     let mut frames = vec![FrameReport {
         name: chain.base.clone(),
@@ -135,6 +177,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
     let report = AnalyzeReport {
         chain: chain.label(),
         condition_number: Num(c.condition_number()),
+        determinant: c.determinant().map(Num),
         eigenvalues: nums(c.eigenvalues.iter().copied()),
         eigenvectors: (0..c.rows())
             .map(|i| nums(c.eigenvectors.column(i).iter().copied()))
@@ -156,6 +199,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         null_space: (0..null.ncols())
             .map(|i| nums(null.column(i).iter().copied()))
             .collect(),
+        pseudoinverse: pseudoinverse(&c),
         q: nums(q),
         rank: c.rank,
         redundant: c.is_redundant(),
@@ -164,13 +208,57 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         singular: c.is_singular(),
         singular_values: nums(c.singular_values.iter().copied()),
         singularity_distance: Num(c.singularity_distance()),
-        task: task.as_str(),
+        task: task.name(),
         torques,
         variables: chain.variables.iter().map(|v| v.name.clone()).collect(),
+        velocity,
         velocity_ellipsoid: AxisReport::all(&c.velocity_ellipsoid()),
         base: chain.base.clone(),
     };
     output::print(&report, request.format.format)
+}
+
+/// `J⁻¹` or `J#` where the task Jacobian has full row rank and no more rows than columns.
+fn pseudoinverse(c: &Conditioning) -> Option<Pseudoinverse> {
+    if c.is_singular() || c.rows() > c.columns() {
+        return None;
+    }
+    let matrix = redundancy::right_pseudoinverse(&c.jacobian).ok()?;
+    Some(Pseudoinverse {
+        kind: if c.rows() == c.columns() {
+            "inverse"
+        } else {
+            "right pseudoinverse"
+        },
+        matrix: (0..matrix.nrows())
+            .map(|r| nums(matrix.row(r).iter().copied()))
+            .collect(),
+    })
+}
+
+/// The joint velocities for `--velocity`.
+fn velocity(jacobian: &nalgebra::DMatrix<f64>, text: &str) -> Result<Velocity, Failure> {
+    let v = args::values(text).map_err(|e| Failure::Usage(format!("--velocity: {e}")))?;
+    let solved = redundancy::joint_velocity(jacobian, &v).map_err(|e| match e {
+        redundancy::RedundancyError::WrongLength { expected, got, .. } => Failure::Usage(format!(
+            "--velocity has {got} value{} but the task has {expected} row{}",
+            plural(got),
+            plural(expected)
+        )),
+        e => Failure::Usage(format!("--velocity: {e}")),
+    })?;
+    let (method, damping) = match solved.inversion {
+        Inversion::Inverse => ("inverse", None),
+        Inversion::RightPseudoinverse => ("right pseudoinverse", None),
+        Inversion::Damped { damping } => ("damped pseudoinverse", Some(Num(damping))),
+    };
+    Ok(Velocity {
+        achieved: nums(solved.achieved.iter().copied()),
+        damping,
+        method,
+        qdot: nums(solved.qdot.iter().copied()),
+        task_velocity: nums(v),
+    })
 }
 
 /// A JSON number as text, `0` where the JSON has `null`.
@@ -200,17 +288,28 @@ impl fmt::Display for AnalyzeReport {
             writeln!(f, "  {name:<2}{line}")?;
         }
 
-        writeln!(
-            f,
-            "\nrank                 {} of {}{}",
-            self.rank,
-            rows.len(),
-            if self.singular {
-                " (singular: some task velocities cannot be made)"
-            } else {
-                ""
-            }
-        )?;
+        let rank_note = if self.singular {
+            " (singular: some task velocities cannot be made)".to_string()
+        } else if self.redundant {
+            let n = names.len() - rows.len();
+            format!(
+                " (redundant: {} variables for {} task row{}, {n} internal motion{})",
+                names.len(),
+                rows.len(),
+                plural(rows.len()),
+                plural(n)
+            )
+        } else {
+            String::new()
+        };
+        writeln!(f, "\nrank                 {} of {}{rank_note}", self.rank, rows.len())?;
+        if let Some(det) = self.determinant {
+            writeln!(
+                f,
+                "determinant          {} (det J; its sign tells the configuration branches apart)",
+                or_zero(det)
+            )?;
+        }
         writeln!(f, "manipulability       {}", or_zero(self.manipulability))?;
         let condition = if self.condition_number.0.is_finite() {
             output::text(self.condition_number.0)
@@ -241,6 +340,42 @@ impl fmt::Display for AnalyzeReport {
                 f,
                 "{title:<20} semi-axes {formula} = {}",
                 lengths.join(", ")
+            )?;
+        }
+        if let Some(p) = &self.pseudoinverse {
+            let (title, formula) = if p.kind == "inverse" {
+                ("inverse", "J⁻¹")
+            } else {
+                ("right pseudoinverse", "J# = Jᵀ(JJᵀ)⁻¹")
+            };
+            writeln!(f, "\n{title} {formula} (rows {})", names.join(", "))?;
+            let header: String = rows.iter().map(|n| format!("{n:>11.11}")).collect();
+            writeln!(f, "    {:<12}{header}", "")?;
+            for (name, row) in names.iter().zip(&p.matrix) {
+                let line: String = row.iter().map(|x| format!("{:>11}", shown(*x))).collect();
+                writeln!(f, "    {name:<12.12}{line}")?;
+            }
+        }
+        if let Some(v) = &self.velocity {
+            let qdot: Vec<String> = names
+                .iter()
+                .zip(&v.qdot)
+                .map(|(n, x)| format!("{n} = {}", shown(*x)))
+                .collect();
+            let how = match (v.method, v.damping) {
+                ("inverse", _) => "q̇ = J⁻¹v".to_string(),
+                ("right pseudoinverse", _) => "q̇ = J#v, the smallest q̇ that makes v".to_string(),
+                (_, damping) => format!(
+                    "J is not invertible here: damped pseudoinverse q̇ = Jᵀ(JJᵀ + λ²I)⁻¹v, λ = {}, makes {}",
+                    damping.map_or("?".to_string(), shown),
+                    shown_list(&v.achieved)
+                ),
+            };
+            writeln!(
+                f,
+                "\njoint velocities for v = {} ({how})\n  {}",
+                shown_list(&v.task_velocity),
+                qdot.join(", ")
             )?;
         }
         if let Some(t) = &self.torques {

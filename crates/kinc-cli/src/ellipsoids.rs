@@ -42,7 +42,7 @@ struct EllipsoidsReport {
     robot: String,
     rows: Vec<&'static str>,
     svg: Option<String>,
-    task: &'static str,
+    task: String,
     variables: Vec<String>,
 }
 
@@ -127,7 +127,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         robot: model.name().to_string(),
         rows: task.row_names(),
         svg: request.svg.as_ref().map(|p| p.display().to_string()),
-        task: task.as_str(),
+        task: task.name(),
         variables: chain.variables.iter().map(|v| v.name.clone()).collect(),
     };
     output::print(&report, request.format.format)

@@ -3,6 +3,7 @@
 use crate::Failure;
 use crate::args::{self, ChainArgs};
 use crate::output::{self, FormatArg, Num, nums, text, text_nums};
+use crate::pose_task::{self, Components};
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
@@ -16,6 +17,10 @@ pub struct Args {
     #[command(flatten)]
     chain: ChainArgs,
     /// The tip pose: position (m) and unit quaternion `x,y,z,qx,qy,qz,qw` in the base frame.
+    /// A chain's task may use only some of it (`kinc info` and the output say which): a planar
+    /// chain uses the position in its plane (x, y for a chain in the base x-y plane) and, from
+    /// 3 joints, the rotation about the plane's normal; a warning says when the pose has
+    /// components outside the task (z off the plane, a rotation that tilts the normal).
     #[arg(long, allow_hyphen_values = true)]
     pose: String,
     /// The value of the joint the caller gives (7-DOF arms), as `JOINT=VALUE`.
@@ -36,6 +41,10 @@ struct IkReport {
     joints: Vec<String>,
     method: &'static str,
     solutions: Vec<SolutionReport>,
+    /// The pose components the chain's task uses and ignores.
+    task: Components,
+    /// What the pose asks for outside the task.
+    warnings: Vec<String>,
 }
 
 /// The joint the caller gave (7-DOF arms).
@@ -62,6 +71,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
     let matrix = target.to_matrix();
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
+    let task_rows = &analysis.task.rows[..analysis.task.count];
     let report = IkReport {
         chain: chain.label(),
         class: analysis.class_id(),
@@ -85,6 +95,8 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 }
             })
             .collect(),
+        task: Components::of(task_rows),
+        warnings: pose_task::outside(task_rows, chain, &target),
     };
     output::print(&report, a.format.format)
 }
@@ -99,6 +111,10 @@ impl fmt::Display for IkReport {
             self.joints.join(", ")
         )?;
         writeln!(f, "ik      {} ({})", self.class, self.method)?;
+        writeln!(f, "task    {}", self.task.summary())?;
+        for warning in &self.warnings {
+            writeln!(f, "warning: {warning}")?;
+        }
         if let Some(Free {
             joint,
             value: Some(value),

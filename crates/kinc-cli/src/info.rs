@@ -105,6 +105,8 @@ struct IkInfo {
     reason: Option<String>,
     relations: Vec<String>,
     steps: Option<Vec<&'static str>>,
+    /// The pose components the task uses and ignores.
+    task: crate::pose_task::Components,
 }
 
 #[derive(Debug, Serialize)]
@@ -220,6 +222,7 @@ impl ChainInfo {
                         .map(Step::name)
                         .collect()
                 }),
+                task: crate::pose_task::Components::of(&ik.task.rows[..ik.task.count]),
             },
             joints: c.motions().map(|m| m.joint.clone()).collect(),
             tip: c.tip.clone(),
@@ -279,6 +282,7 @@ impl fmt::Display for InfoReport {
                 .map(|n| format!(", up to {n} solutions"))
                 .unwrap_or_default();
             writeln!(f, "    ik: {} ({}{solutions})", ik.class, ik.method)?;
+            writeln!(f, "      task: {}", ik.task.summary())?;
             if let Some(free) = &ik.free_joint {
                 writeln!(f, "      free joint: {free} (given by the caller)")?;
             }

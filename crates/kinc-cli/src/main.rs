@@ -34,6 +34,8 @@ mod generate;
 mod ik;
 mod info;
 mod output;
+mod pose_task;
+mod selfmotion;
 mod validate;
 mod vision;
 mod workspace;
@@ -76,6 +78,9 @@ enum Command {
     /// Kinematic conditioning at a configuration: JJᵀ eigen-axes, manipulability, condition
     /// number, ellipsoids, null space and frame poses.
     Analyze(analyze::Args),
+    /// Trace the self-motion of a redundant chain (joint motion that holds the task still);
+    /// report the endpoint drift and draw the arm along the path as SVG.
+    Selfmotion(selfmotion::Args),
     /// Sample the reachable (and, for planar chains, dexterous) workspace; draw it as SVG.
     Workspace(workspace::Args),
     /// Velocity and force ellipsoids at one or more configurations; draw them as SVG.
@@ -97,6 +102,7 @@ fn main() -> ExitCode {
         Command::Ik(a) => ik::run(&a),
         Command::Schema => emit(format_args!("{}", kinc::front::yaml::json_schema()), false),
         Command::Analyze(a) => analyze::run(&a),
+        Command::Selfmotion(a) => selfmotion::run(&a),
         Command::Workspace(a) => workspace::run(&a),
         Command::Ellipsoids(a) => ellipsoids::run(&a),
         Command::Project(a) => vision::project(&a),

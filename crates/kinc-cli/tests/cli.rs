@@ -667,3 +667,188 @@ fn xacro_files_expand_validate_and_report_with_notes() {
     // A malformed option is a usage error.
     kinc(&["validate", ur, "--arg", "novalue"]).expect_code(2, "bad --arg");
 }
+
+#[test]
+fn analyze_inverts_the_jacobian_for_a_velocity() {
+    // Exercise 5(a)i, Eq. 4.19 at θ = (π/4, π/2): θ̇ = [l2c12, −l1c1 − l2c12]/(l1 l2 s2) for
+    // v = (1, 0), that is (−√2/2, 0); Eq. 4.18: det J = l1 l2 s2 = 1.
+    let r = kinc(&[
+        "analyze",
+        "robots/planar_2r.yaml",
+        "--q",
+        "pi/4,pi/2",
+        "--velocity",
+        "1,0",
+        "--format",
+        "json",
+    ])
+    .json("kinc analyze --velocity");
+    assert_eq!(r["velocity"]["method"], "inverse");
+    let qdot = numbers(&r["velocity"]["qdot"]);
+    assert!((qdot[0] + 0.5f64.sqrt()).abs() < 1e-12 && qdot[1].abs() < 1e-12, "{qdot:?}");
+    let det = r["determinant"].as_f64().expect("determinant");
+    assert!((det - 1.0).abs() < 1e-12, "{det}");
+    assert_eq!(r["pseudoinverse"]["kind"], "inverse");
+
+    // The other elbow: det J = sin θ2 < 0.
+    let text = kinc(&["analyze", "robots/planar_2r.yaml", "--q", "0.3,-1.2"])
+        .expect_code(0, "kinc analyze")
+        .stdout();
+    let want = format!("determinant          {:.6}", (-1.2f64).sin());
+    assert!(text.contains(&want), "no `{want}` in:\n{text}");
+
+    // Fully extended, J has no inverse: the damped pseudoinverse, and the command says so.
+    let singular = kinc(&[
+        "analyze",
+        "robots/planar_2r.yaml",
+        "--q",
+        "0,0",
+        "--velocity",
+        "0,1",
+    ])
+    .expect_code(0, "kinc analyze --velocity at a singularity")
+    .stdout();
+    assert!(
+        singular.contains("damped pseudoinverse") && singular.contains("λ = 0.01"),
+        "{singular}"
+    );
+    let bad = kinc(&["analyze", "robots/planar_2r.yaml", "--velocity", "1"])
+        .expect_code(2, "--velocity with one value for two rows");
+    assert!(bad.stderr.contains("1 value but the task has 2 rows"), "{}", bad.stderr);
+}
+
+#[test]
+fn analyze_task_rows_and_the_gaze_pseudoinverse() {
+    // Exercise 10(a): θ_gaze = θ_base + θ_eye, J = [1 1], J# = Jᵀ(JJᵀ)⁻¹ = [1/2, 1/2]ᵀ; the
+    // chain world → left_eye also has the base's x and y, which do not turn the gaze.
+    let r = kinc(&[
+        "analyze",
+        "robots/roger.yaml",
+        "--chain",
+        "world:left_eye",
+        "--task",
+        "gaze",
+        "--velocity",
+        "0.2",
+        "--format",
+        "json",
+    ])
+    .json("kinc analyze --task gaze");
+    assert_eq!(r["task"], "gaze");
+    assert_eq!(r["rows"], serde_json::json!(["wz"]));
+    assert_eq!(numbers(&r["jacobian"][0]), [0.0, 0.0, 1.0, 1.0]);
+    assert_eq!(r["pseudoinverse"]["kind"], "right pseudoinverse");
+    let pinv: Vec<f64> = (0..4).flat_map(|i| numbers(&r["pseudoinverse"]["matrix"][i])).collect();
+    assert_eq!(pinv, [0.0, 0.0, 0.5, 0.5]);
+    assert_eq!(r["rank"], 1);
+    assert_eq!(r["redundant"], true);
+    assert_eq!(r["singular"], false);
+    assert_eq!(r["velocity"]["method"], "right pseudoinverse");
+    assert_eq!(numbers(&r["velocity"]["qdot"]), [0.0, 0.0, 0.1, 0.1]);
+    let text = kinc(&[
+        "analyze",
+        "robots/roger.yaml",
+        "--chain",
+        "world:left_eye",
+        "--task",
+        "gaze",
+    ])
+    .expect_code(0, "kinc analyze --task gaze")
+    .stdout();
+    assert!(text.contains("rank                 1 of 1 (redundant"), "{text}");
+    assert!(!text.contains("singular"), "{text}");
+    assert!(text.contains("right pseudoinverse J# = Jᵀ(JJᵀ)⁻¹"), "{text}");
+
+    // Rows by name; x,y is the planar task.
+    let r = kinc(&[
+        "analyze",
+        "robots/planar_3r.yaml",
+        "--q",
+        "0.4,1.1,-0.7",
+        "--task",
+        "x,y",
+        "--format",
+        "json",
+    ])
+    .json("kinc analyze --task x,y");
+    assert_eq!(r["task"], "planar");
+    assert_eq!(r["redundant"], true);
+    let bad = kinc(&["analyze", "robots/planar_3r.yaml", "--task", "x,x"])
+        .expect_code(2, "a row named twice");
+    assert!(bad.stderr.contains("twice"), "{}", bad.stderr);
+}
+
+#[test]
+fn selfmotion_holds_the_tip_of_figure_4_25() {
+    // Figure 4.25: the 3R arm (l = 1) with its tip at (−1, √2), from the pose whose last link
+    // points straight up.
+    let (wx, wy) = (-1.0, 2f64.sqrt() - 1.0);
+    let c2: f64 = (wx * wx + wy * wy - 2.0) / 2.0;
+    let t2 = c2.acos();
+    let t1 = f64::atan2(wy, wx) - t2.sin().atan2(1.0 + c2);
+    let q0 = [t1, t2, PI / 2.0 - t1 - t2];
+    let svg = temp_path("selfmotion.svg");
+    let out = svg.to_str().expect("a UTF-8 temporary path");
+    let r = kinc(&[
+        "selfmotion",
+        "robots/planar_3r.yaml",
+        "--q",
+        &list(&q0),
+        "--poses",
+        "8",
+        "--svg",
+        out,
+        "--format",
+        "json",
+    ])
+    .json("kinc selfmotion");
+    let picture = std::fs::read_to_string(&svg).expect("selfmotion --svg wrote the file");
+    let _ = std::fs::remove_file(&svg);
+    assert_eq!(r["end"], "closed");
+    let target = numbers(&r["target"]);
+    assert!((target[0] + 1.0).abs() < 1e-12 && (target[1] - 2f64.sqrt()).abs() < 1e-12);
+    let drift = r["drift"].as_f64().expect("drift");
+    assert!(drift < 1e-9, "{drift}");
+    assert!(r["steps"].as_u64().expect("steps") > 100);
+    assert_eq!(r["poses"].as_array().map(Vec::len), Some(8));
+    assert_eq!(picture.matches("class=\"robot\"").count(), 8);
+
+    let text = kinc(&["selfmotion", "robots/planar_3r.yaml", "--q", &list(&q0), "--steps", "20"])
+        .expect_code(0, "kinc selfmotion --steps")
+        .stdout();
+    assert!(text.contains("path     20 steps") && text.contains("--steps"), "{text}");
+    let bad = kinc(&["selfmotion", "robots/planar_2r.yaml", "--q", "0.2,1"])
+        .expect_code(2, "selfmotion of a chain that is not redundant");
+    assert!(bad.stderr.contains("not redundant"), "{}", bad.stderr);
+}
+
+#[test]
+fn planar_ik_says_which_pose_components_it_uses() {
+    let run = kinc(&["ik", "robots/planar_2r.yaml", "--pose", "1,1,0.5,0,0,0,1"])
+        .expect_code(0, "kinc ik off the plane");
+    let text = run.stdout();
+    assert!(text.contains("task    x, y (z and the orientation not used)"), "{text}");
+    assert!(text.contains("warning: the pose is 0.5 m off the chain's plane"), "{text}");
+    let r = kinc(&[
+        "ik",
+        "robots/planar_2r.yaml",
+        "--pose",
+        "1,1,0,0.7071067811865476,0,0,0.7071067811865476",
+        "--format",
+        "json",
+    ])
+    .json("kinc ik with a tilted rotation");
+    assert_eq!(r["task"]["used"], serde_json::json!(["x", "y"]));
+    let warnings = r["warnings"].as_array().expect("warnings");
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(warnings[0].as_str().is_some_and(|w| w.contains("tilts the plane's normal z by 1.570796 rad")));
+    let r = kinc(&["ik", "robots/planar_3r.yaml", "--pose", "1,1,0,0,0,0.3826834323650898,0.9238795325112867", "--format", "json"])
+        .json("kinc ik in the plane");
+    assert_eq!(r["warnings"], serde_json::json!([]));
+    assert_eq!(r["task"]["used"], serde_json::json!(["x", "y", "rotation about z"]));
+
+    let info = kinc(&["info", "robots/planar_2r.yaml"]).expect_code(0, "kinc info").stdout();
+    assert!(info.contains("task: x, y (z and the orientation not used)"), "{info}");
+    let help = kinc(&["ik", "--help"]).expect_code(0, "kinc ik --help").stdout();
+    assert!(help.contains("a planar chain uses the position in its plane"), "{help}");
+}

@@ -1,11 +1,14 @@
 //! Pictures of kinematic analyses as standalone SVG: workspaces (like the seed chapter's
-//! Figure 4.8) and velocity and force ellipsoids (like Figure 4.21).
+//! Figure 4.8), velocity and force ellipsoids (like Figure 4.21) and self-motion (like
+//! Figure 4.25).
 //!
-//! [`Document`] is a minimal SVG writer and [`View`] maps metres in a [`Plane`](crate::workspace::Plane) of the chain's
-//! base frame to picture coordinates with equal scale on both axes. [`workspace_figure`] and
-//! [`ellipsoid_figure`] compose complete figures: axes with metre ticks, the robot drawn as
-//! link polylines, regions as filled cells, ellipses with their true orientation, and a legend.
-//! Each has its own file: `svg`, `view`, `workspace`, `ellipsoids`.
+//! [`Document`] is a minimal SVG writer and [`View`] maps metres in a
+//! [`Plane`](crate::workspace::Plane) of the chain's base frame to picture coordinates with
+//! equal scale on both axes. [`workspace_figure`], [`ellipsoid_figure`] and
+//! [`self_motion_figure`] compose complete figures: axes with metre ticks, the robot drawn as
+//! link polylines, regions as filled cells, ellipses with their true orientation, joint
+//! traces, and a legend.
+//! Each has its own file: `svg`, `view`, `workspace`, `ellipsoids`, `selfmotion`.
 //!
 //! # Example
 //!
@@ -27,6 +30,7 @@
 //! ```
 
 mod ellipsoids;
+mod selfmotion;
 mod svg;
 #[cfg(test)]
 mod tests;
@@ -34,6 +38,7 @@ mod view;
 mod workspace;
 
 pub use ellipsoids::{EllipsoidPicture, FigureError, PlaneEllipse, ellipsoid_figure, shadow};
+pub use selfmotion::{SelfMotionPicture, evenly_spaced, self_motion_figure};
 pub use svg::{Document, PALETTE};
 pub use view::{View, draw_robot, link_points, nice_step};
 pub use workspace::{WorkspacePicture, workspace_figure};
