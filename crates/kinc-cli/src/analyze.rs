@@ -348,12 +348,13 @@ impl fmt::Display for AnalyzeReport {
             } else {
                 ("right pseudoinverse", "J# = Jᵀ(JJᵀ)⁻¹")
             };
-            writeln!(f, "\n{title} {formula} (rows {})", names.join(", "))?;
+            writeln!(f, "\n{title} {formula} (a row per variable)")?;
+            let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
             let header: String = rows.iter().map(|n| format!("{n:>11.11}")).collect();
-            writeln!(f, "    {:<12}{header}", "")?;
+            writeln!(f, "  {:<width$}{header}", "")?;
             for (name, row) in names.iter().zip(&p.matrix) {
                 let line: String = row.iter().map(|x| format!("{:>11}", shown(*x))).collect();
-                writeln!(f, "    {name:<12.12}{line}")?;
+                writeln!(f, "  {name:<width$}{line}")?;
             }
         }
         if let Some(v) = &self.velocity {

@@ -33,37 +33,42 @@ impl Components {
             .chain(rotation.iter().map(|d| format!("rotation about {}", axis_name(d))))
             .collect();
         let mut ignored = Vec::new();
-        match position.len() {
-            0 => ignored.push("the position".to_string()),
-            1 => ignored.push(format!("position across {}", axis_name(&position[0]))),
-            2 => ignored.push(axis_name(&position[0].cross(&position[1]))),
+        match position[..] {
+            [] => ignored.push("the position".to_string()),
+            [a] => ignored.push(format!("position across {}", axis_name(&a))),
+            [a, b] => ignored.push(axis_name(&a.cross(&b))),
             _ => {}
         }
-        match rotation.len() {
-            0 => ignored.push("the orientation".to_string()),
-            1 => ignored.push(format!(
-                "rotation about axes across {}",
-                axis_name(&rotation[0])
-            )),
-            2 => ignored.push(format!(
-                "rotation about {}",
-                axis_name(&rotation[0].cross(&rotation[1]))
-            )),
+        match rotation[..] {
+            [] => ignored.push("the orientation".to_string()),
+            [a] => ignored.push(format!("rotation about {}", across(&a))),
+            [a, b] => ignored.push(format!("rotation about {}", axis_name(&a.cross(&b)))),
             _ => {}
         }
         Components { ignored, used }
     }
 
-    /// `x, y, rotation about z (z and rotation about axes across z ignored)`.
+    /// `x, y, rotation about z (z and rotation about x, y not used)`, or `the full pose`.
     pub fn summary(&self) -> String {
         if self.ignored.is_empty() {
-            return format!("{} (the full pose)", self.used.join(", "));
+            return "the full pose (position and orientation)".to_string();
         }
         format!(
             "{} ({} not used)",
             self.used.join(", "),
             self.ignored.join(" and ")
         )
+    }
+}
+
+/// The axes across a direction: `x, y` across `z`, or `axes across [a, b, c]`.
+fn across(d: &Vector3<f64>) -> String {
+    let name = axis_name(d);
+    match name.trim_start_matches('-') {
+        "x" => "y, z".into(),
+        "y" => "x, z".into(),
+        "z" => "x, y".into(),
+        _ => format!("axes across {name}"),
     }
 }
 
@@ -149,8 +154,13 @@ mod tests {
         let planar_3r = Components::of(&[X, Y, WZ]);
         assert_eq!(
             planar_3r.summary(),
-            "x, y, rotation about z (z and rotation about axes across z not used)"
+            "x, y, rotation about z (z and rotation about x, y not used)"
         );
         assert_eq!(Components::of(&[X, Y, Z]).ignored, ["the orientation"]);
+        let pose = [X, Y, Z, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 1.0, 0.0], WZ];
+        assert_eq!(
+            Components::of(&pose).summary(),
+            "the full pose (position and orientation)"
+        );
     }
 }

@@ -30,11 +30,11 @@ pub struct Args {
     /// The most steps to take (each 0.02 rad or m of joint motion) before stopping, when the
     /// path has not closed, met a joint limit or a singularity before.
     #[arg(long, value_name = "N", default_value_t = SelfMotionOptions::default().max_steps,
-          value_parser = clap::value_parser!(u32).range(1..=1_000_000).map(|n| n as usize))]
+          value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1_000_000))]
     steps: usize,
     /// How many poses along the path the picture draws the arm at.
     #[arg(long, value_name = "K", default_value_t = 12,
-          value_parser = clap::value_parser!(u32).range(1..=1000).map(|n| n as usize))]
+          value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=1000))]
     poses: usize,
     /// Plane to draw: xy, xz or yz [default: xy for planar chains, xz otherwise].
     #[arg(long)]

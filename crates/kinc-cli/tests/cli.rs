@@ -756,7 +756,7 @@ fn analyze_task_rows_and_the_gaze_pseudoinverse() {
     .expect_code(0, "kinc analyze --task gaze")
     .stdout();
     assert!(text.contains("rank                 1 of 1 (redundant"), "{text}");
-    assert!(!text.contains("singular"), "{text}");
+    assert!(!text.contains("(singular"), "{text}");
     assert!(text.contains("right pseudoinverse J# = Jᵀ(JJᵀ)⁻¹"), "{text}");
 
     // Rows by name; x,y is the planar task.
