@@ -254,7 +254,12 @@ fn three_r_self_motion_manifold_of_figure_4_25() {
         plane: Plane::Xy,
         poses: 10,
     });
-    check_svg(&svg, "polyline", 10 + 2, "10 arms and the traces of the 2 elbows");
+    check_svg(
+        &svg,
+        "polyline",
+        10 + 2,
+        "10 arms and the traces of the 2 elbows",
+    );
 }
 
 #[test]
@@ -286,7 +291,10 @@ fn equations_4_18_and_4_19_determinant_and_inverse_velocity() {
     assert!(v.qdot.iter().all(|x| x.is_finite() && x.abs() < 1.0));
     assert!(close(v.achieved[1], 1.0, 1e-3));
     let radial = redundancy::joint_velocity(&c.jacobian, &[-1.0, 0.0]).expect("finite");
-    assert!(radial.qdot.norm() < 1e-12, "no joint velocity withdraws the extended arm");
+    assert!(
+        radial.qdot.norm() < 1e-12,
+        "no joint velocity withdraws the extended arm"
+    );
 }
 
 #[test]
@@ -298,7 +306,12 @@ fn exercise_10_gaze_right_pseudoinverse() {
     let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
     assert_eq!(
         names,
-        ["mobile_base_x", "mobile_base_y", "mobile_base_theta", "left_eye_pan"]
+        [
+            "mobile_base_x",
+            "mobile_base_y",
+            "mobile_base_theta",
+            "left_eye_pan"
+        ]
     );
     let gaze: TaskSpace = "gaze".parse().expect("a task");
     let mut r = rng(10);
@@ -306,7 +319,9 @@ fn exercise_10_gaze_right_pseudoinverse() {
         let q = random_configuration(&chain, &mut r);
         let c = Conditioning::at(&chain, &q, gaze).expect("ok");
         assert_eq!(c.jacobian.shape(), (1, 4));
-        assert!((&c.jacobian - DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 1.0])).norm() < 1e-12);
+        assert!(
+            (&c.jacobian - DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 1.0])).norm() < 1e-12
+        );
         assert_eq!(c.rank, 1);
         assert!(c.is_redundant() && !c.is_singular());
         let pinv = redundancy::right_pseudoinverse(&c.jacobian).expect("full rank");
@@ -343,7 +358,11 @@ fn equation_4_27_is_not_a_unit_vector() {
     assert!(close(printed.norm(), 1.456002, 1e-6));
     let null = redundancy::null_space(&j);
     assert!(close(null.column(0).norm(), 1.0, 1e-12));
-    assert!(close(null.column(0).dot(&printed).abs(), printed.norm(), 1e-12));
+    assert!(close(
+        null.column(0).dot(&printed).abs(),
+        printed.norm(),
+        1e-12
+    ));
 }
 
 #[test]
@@ -365,7 +384,11 @@ fn figure_4_12_needs_atan2() {
     assert_eq!(solutions.len(), 2);
     for s in &solutions {
         let tip = eval::fk(&compiled.chain, &s.q).translation;
-        assert!(close(tip.x, x, 1e-12) && close(tip.y, y, 1e-12), "{:?}", s.q);
+        assert!(
+            close(tip.x, x, 1e-12) && close(tip.y, y, 1e-12),
+            "{:?}",
+            s.q
+        );
     }
 }
 

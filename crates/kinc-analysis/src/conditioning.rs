@@ -188,7 +188,9 @@ impl FromStr for TaskSpace {
         };
         for part in s.split(',').map(str::trim) {
             let Some(row) = ROW_NAMES.iter().position(|&name| name == part) else {
-                return Err(ConditioningError::UnknownTask { name: s.to_string() });
+                return Err(ConditioningError::UnknownTask {
+                    name: s.to_string(),
+                });
             };
             if rows.as_slice().contains(&row) {
                 return Err(ConditioningError::RepeatedTaskRow {

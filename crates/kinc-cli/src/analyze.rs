@@ -302,7 +302,12 @@ impl fmt::Display for AnalyzeReport {
         } else {
             String::new()
         };
-        writeln!(f, "\nrank                 {} of {}{rank_note}", self.rank, rows.len())?;
+        writeln!(
+            f,
+            "\nrank                 {} of {}{rank_note}",
+            self.rank,
+            rows.len()
+        )?;
         if let Some(det) = self.determinant {
             writeln!(
                 f,

@@ -30,7 +30,11 @@ impl Components {
         let used = position
             .iter()
             .map(|d| axis_name(d))
-            .chain(rotation.iter().map(|d| format!("rotation about {}", axis_name(d))))
+            .chain(
+                rotation
+                    .iter()
+                    .map(|d| format!("rotation about {}", axis_name(d))),
+            )
             .collect();
         let mut ignored = Vec::new();
         match position[..] {
@@ -157,7 +161,14 @@ mod tests {
             "x, y, rotation about z (z and rotation about x, y not used)"
         );
         assert_eq!(Components::of(&[X, Y, Z]).ignored, ["the orientation"]);
-        let pose = [X, Y, Z, [0.0, 0.0, 0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 1.0, 0.0], WZ];
+        let pose = [
+            X,
+            Y,
+            Z,
+            [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+            WZ,
+        ];
         assert_eq!(
             Components::of(&pose).summary(),
             "the full pose (position and orientation)"

@@ -685,7 +685,10 @@ fn analyze_inverts_the_jacobian_for_a_velocity() {
     .json("kinc analyze --velocity");
     assert_eq!(r["velocity"]["method"], "inverse");
     let qdot = numbers(&r["velocity"]["qdot"]);
-    assert!((qdot[0] + 0.5f64.sqrt()).abs() < 1e-12 && qdot[1].abs() < 1e-12, "{qdot:?}");
+    assert!(
+        (qdot[0] + 0.5f64.sqrt()).abs() < 1e-12 && qdot[1].abs() < 1e-12,
+        "{qdot:?}"
+    );
     let det = r["determinant"].as_f64().expect("determinant");
     assert!((det - 1.0).abs() < 1e-12, "{det}");
     assert_eq!(r["pseudoinverse"]["kind"], "inverse");
@@ -714,7 +717,11 @@ fn analyze_inverts_the_jacobian_for_a_velocity() {
     );
     let bad = kinc(&["analyze", "robots/planar_2r.yaml", "--velocity", "1"])
         .expect_code(2, "--velocity with one value for two rows");
-    assert!(bad.stderr.contains("1 value but the task has 2 rows"), "{}", bad.stderr);
+    assert!(
+        bad.stderr.contains("1 value but the task has 2 rows"),
+        "{}",
+        bad.stderr
+    );
 }
 
 #[test]
@@ -738,7 +745,9 @@ fn analyze_task_rows_and_the_gaze_pseudoinverse() {
     assert_eq!(r["rows"], serde_json::json!(["wz"]));
     assert_eq!(numbers(&r["jacobian"][0]), [0.0, 0.0, 1.0, 1.0]);
     assert_eq!(r["pseudoinverse"]["kind"], "right pseudoinverse");
-    let pinv: Vec<f64> = (0..4).flat_map(|i| numbers(&r["pseudoinverse"]["matrix"][i])).collect();
+    let pinv: Vec<f64> = (0..4)
+        .flat_map(|i| numbers(&r["pseudoinverse"]["matrix"][i]))
+        .collect();
     assert_eq!(pinv, [0.0, 0.0, 0.5, 0.5]);
     assert_eq!(r["rank"], 1);
     assert_eq!(r["redundant"], true);
@@ -755,9 +764,15 @@ fn analyze_task_rows_and_the_gaze_pseudoinverse() {
     ])
     .expect_code(0, "kinc analyze --task gaze")
     .stdout();
-    assert!(text.contains("rank                 1 of 1 (redundant"), "{text}");
+    assert!(
+        text.contains("rank                 1 of 1 (redundant"),
+        "{text}"
+    );
     assert!(!text.contains("(singular"), "{text}");
-    assert!(text.contains("right pseudoinverse J# = Jᵀ(JJᵀ)⁻¹"), "{text}");
+    assert!(
+        text.contains("right pseudoinverse J# = Jᵀ(JJᵀ)⁻¹"),
+        "{text}"
+    );
 
     // Rows by name; x,y is the planar task.
     let r = kinc(&[
@@ -813,10 +828,20 @@ fn selfmotion_holds_the_tip_of_figure_4_25() {
     assert_eq!(r["poses"].as_array().map(Vec::len), Some(8));
     assert_eq!(picture.matches("class=\"robot\"").count(), 8);
 
-    let text = kinc(&["selfmotion", "robots/planar_3r.yaml", "--q", &list(&q0), "--steps", "20"])
-        .expect_code(0, "kinc selfmotion --steps")
-        .stdout();
-    assert!(text.contains("path     20 steps") && text.contains("--steps"), "{text}");
+    let text = kinc(&[
+        "selfmotion",
+        "robots/planar_3r.yaml",
+        "--q",
+        &list(&q0),
+        "--steps",
+        "20",
+    ])
+    .expect_code(0, "kinc selfmotion --steps")
+    .stdout();
+    assert!(
+        text.contains("path     20 steps") && text.contains("--steps"),
+        "{text}"
+    );
     let bad = kinc(&["selfmotion", "robots/planar_2r.yaml", "--q", "0.2,1"])
         .expect_code(2, "selfmotion of a chain that is not redundant");
     assert!(bad.stderr.contains("not redundant"), "{}", bad.stderr);
@@ -827,8 +852,14 @@ fn planar_ik_says_which_pose_components_it_uses() {
     let run = kinc(&["ik", "robots/planar_2r.yaml", "--pose", "1,1,0.5,0,0,0,1"])
         .expect_code(0, "kinc ik off the plane");
     let text = run.stdout();
-    assert!(text.contains("task    x, y (z and the orientation not used)"), "{text}");
-    assert!(text.contains("warning: the pose is 0.5 m off the chain's plane"), "{text}");
+    assert!(
+        text.contains("task    x, y (z and the orientation not used)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("warning: the pose is 0.5 m off the chain's plane"),
+        "{text}"
+    );
     let r = kinc(&[
         "ik",
         "robots/planar_2r.yaml",
@@ -841,14 +872,38 @@ fn planar_ik_says_which_pose_components_it_uses() {
     assert_eq!(r["task"]["used"], serde_json::json!(["x", "y"]));
     let warnings = r["warnings"].as_array().expect("warnings");
     assert_eq!(warnings.len(), 1, "{warnings:?}");
-    assert!(warnings[0].as_str().is_some_and(|w| w.contains("tilts the plane's normal z by 1.570796 rad")));
-    let r = kinc(&["ik", "robots/planar_3r.yaml", "--pose", "1,1,0,0,0,0.3826834323650898,0.9238795325112867", "--format", "json"])
-        .json("kinc ik in the plane");
+    assert!(
+        warnings[0]
+            .as_str()
+            .is_some_and(|w| w.contains("tilts the plane's normal z by 1.570796 rad"))
+    );
+    let r = kinc(&[
+        "ik",
+        "robots/planar_3r.yaml",
+        "--pose",
+        "1,1,0,0,0,0.3826834323650898,0.9238795325112867",
+        "--format",
+        "json",
+    ])
+    .json("kinc ik in the plane");
     assert_eq!(r["warnings"], serde_json::json!([]));
-    assert_eq!(r["task"]["used"], serde_json::json!(["x", "y", "rotation about z"]));
+    assert_eq!(
+        r["task"]["used"],
+        serde_json::json!(["x", "y", "rotation about z"])
+    );
 
-    let info = kinc(&["info", "robots/planar_2r.yaml"]).expect_code(0, "kinc info").stdout();
-    assert!(info.contains("task: x, y (z and the orientation not used)"), "{info}");
-    let help = kinc(&["ik", "--help"]).expect_code(0, "kinc ik --help").stdout();
-    assert!(help.contains("a planar chain uses the position in its plane"), "{help}");
+    let info = kinc(&["info", "robots/planar_2r.yaml"])
+        .expect_code(0, "kinc info")
+        .stdout();
+    assert!(
+        info.contains("task: x, y (z and the orientation not used)"),
+        "{info}"
+    );
+    let help = kinc(&["ik", "--help"])
+        .expect_code(0, "kinc ik --help")
+        .stdout();
+    assert!(
+        help.contains("a planar chain uses the position in its plane"),
+        "{help}"
+    );
 }
