@@ -302,8 +302,8 @@ fn exercise_10_gaze_right_pseudoinverse() {
     // θ_gaze = θ_base + θ_eye: J = [1 1] over (θ_base, θ_eye), J# = [1/2, 1/2]ᵀ. Roger's
     // world → left eye chain has the base's x and y as well, which do not turn the gaze.
     let model = model("roger");
-    let chain = model.chain("world", "left_eye").expect("chain");
-    let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
+    let eye = model.chain("world", "left_eye").expect("chain");
+    let names: Vec<&str> = eye.variables.iter().map(|v| v.name.as_str()).collect();
     assert_eq!(
         names,
         [
@@ -316,8 +316,8 @@ fn exercise_10_gaze_right_pseudoinverse() {
     let gaze: TaskSpace = "gaze".parse().expect("a task");
     let mut r = rng(10);
     for _ in 0..20 {
-        let q = random_configuration(&chain, &mut r);
-        let c = Conditioning::at(&chain, &q, gaze).expect("ok");
+        let q = random_configuration(&eye, &mut r);
+        let c = Conditioning::at(&eye, &q, gaze).expect("ok");
         assert_eq!(c.jacobian.shape(), (1, 4));
         assert!(
             (&c.jacobian - DMatrix::from_row_slice(1, 4, &[0.0, 0.0, 1.0, 1.0])).norm() < 1e-12
@@ -347,7 +347,7 @@ fn equation_4_27_is_not_a_unit_vector() {
     // The chapter asks for θ̇ᵀθ̇ = 1, but its Eq. 4.27 is the cross product of the rows of J:
     // its length is √det(JJᵀ). kinc's null space is the unit vector along it.
     let chain = chain("planar_3r");
-    let q = [0.4, 1.1, -0.7];
+    let q = [0.4f64, 1.1, -0.7];
     let (s2, s3, s23) = (q[1].sin(), q[2].sin(), (q[1] + q[2]).sin());
     let printed = DVector::from_vec(vec![s3, -s3 - s23, s2 + s23]);
     let j = TaskSpace::Planar

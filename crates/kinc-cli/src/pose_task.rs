@@ -29,7 +29,7 @@ impl Components {
         let (position, rotation) = split(rows);
         let used = position
             .iter()
-            .map(|d| axis_name(d))
+            .map(axis_name)
             .chain(
                 rotation
                     .iter()

@@ -170,7 +170,12 @@ impl fmt::Display for SelfMotionReport {
             ("singular", _) => "stopped at a singularity of the task".to_string(),
             _ => "stopped after the most steps asked for (--steps)".to_string(),
         };
-        writeln!(f, "path     {} steps of 0.02: {end}", self.steps)?;
+        writeln!(
+            f,
+            "path     {} steps of {}: {end}",
+            self.steps,
+            output::text(SelfMotionOptions::default().step)
+        )?;
         writeln!(
             f,
             "drift    {} (largest task error along the path, by forward kinematics)",
