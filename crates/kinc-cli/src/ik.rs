@@ -4,6 +4,7 @@
 use crate::Failure;
 use crate::args::{self, ChainArgs};
 use crate::output::{self, FormatArg, Num, nums, text, text_nums};
+use crate::pose_task::{self, Components};
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
@@ -18,6 +19,10 @@ pub struct Args {
     #[command(flatten)]
     chain: ChainArgs,
     /// The tip pose: position (m) and unit quaternion `x,y,z,qx,qy,qz,qw` in the base frame.
+    /// A chain's task may use only some of it (`kinc info` and the output say which): a planar
+    /// chain uses the position in its plane (x, y for a chain in the base x-y plane) and, from
+    /// 3 joints, the rotation about the plane's normal; a warning says when the pose has
+    /// components outside the task (z off the plane, a rotation that tilts the normal).
     #[arg(long, allow_hyphen_values = true)]
     pose: String,
     /// The tool (TCP) frame in the tip frame, `x,y,z,qx,qy,qz,qw`: `--pose` is then the tool's.
@@ -55,6 +60,10 @@ struct IkReport {
     solutions: Vec<SolutionReport>,
     /// Whether more solutions than could be reported were found.
     truncated: bool,
+    /// The pose components the chain's task uses and ignores.
+    task: Components,
+    /// What the pose asks for outside the task.
+    warnings: Vec<String>,
 }
 
 /// The joint the caller gave (7-DOF arms).
@@ -94,6 +103,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     };
     let matrix = tip_target.to_matrix();
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
+    let task_rows = &analysis.task.rows[..analysis.task.count];
     let report = IkReport {
         chain: chain.label(),
         class: analysis.class_id(),
@@ -124,6 +134,8 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 }
             })
             .collect(),
+        task: Components::of(task_rows),
+        warnings: pose_task::outside(task_rows, chain, &tip_target),
     };
     output::print(&report, a.format.format)
 }
@@ -291,6 +303,10 @@ impl fmt::Display for IkReport {
             self.joints.join(", ")
         )?;
         writeln!(f, "ik      {} ({})", self.class, self.method)?;
+        writeln!(f, "task    {}", self.task.summary())?;
+        for warning in &self.warnings {
+            writeln!(f, "warning: {warning}")?;
+        }
         if let Some(Free {
             joint,
             value: Some(value),

@@ -107,6 +107,8 @@ struct IkInfo {
     reason: Option<String>,
     relations: Vec<String>,
     steps: Option<Vec<&'static str>>,
+    /// The pose components the task uses and ignores.
+    task: crate::pose_task::Components,
 }
 
 #[derive(Debug, Serialize)]
@@ -234,6 +236,7 @@ impl ChainInfo {
                         .map(Step::name)
                         .collect()
                 }),
+                task: crate::pose_task::Components::of(&ik.task.rows[..ik.task.count]),
             },
             joints: c.motions().map(|m| m.joint.clone()).collect(),
             tip: c.tip.clone(),
@@ -301,6 +304,7 @@ impl fmt::Display for InfoReport {
             } else {
                 writeln!(f, "    ik: {} ({}{solutions})", ik.class, ik.method)?;
             }
+            writeln!(f, "      task: {}", ik.task.summary())?;
             if let Some(free) = &ik.free_joint {
                 writeln!(f, "      free joint: {free} (given by the caller)")?;
             }
