@@ -1,5 +1,6 @@
 //! The IK class of every shipped robot's main chain, against the table in robots/README.md:
-//! a change in classification is a change in behaviour and must be deliberate.
+//! a change in classification is a change in behaviour and must be deliberate. The test robots
+//! of `tests/robots/` reach the README's classes that no shipped robot has.
 
 use kinc_tests::{robot_files, workspace_root};
 
@@ -130,5 +131,80 @@ fn the_robot_table_lists_every_class() {
             row.contains(&format!("`{class}`")),
             "robots/README.md: the row of {file} should name `{class}`"
         );
+    }
+}
+
+/// Test robot in `tests/robots/` → the class of its main chain. Together with [`EXPECTED`] this
+/// reaches every closed-form class of the README's IK table.
+const TEST_ROBOTS: &[(&str, &str)] = &[
+    ("puma560_calibrated.yaml", "spherical-wrist/parallel-elbow"),
+    ("ur5e_calibrated.yaml", "three-parallel"),
+    (
+        "wrist_intersecting_shoulder.yaml",
+        "spherical-wrist/intersecting-shoulder",
+    ),
+    (
+        "wrist_parallel_shoulder.yaml",
+        "spherical-wrist/parallel-shoulder",
+    ),
+    (
+        "wrist_intersecting_elbow.yaml",
+        "spherical-wrist/intersecting-elbow",
+    ),
+    (
+        "shoulder_parallel_elbow.yaml",
+        "spherical-shoulder/parallel-elbow",
+    ),
+    (
+        "shoulder_intersecting_shoulder.yaml",
+        "spherical-shoulder/intersecting-shoulder",
+    ),
+    (
+        "shoulder_parallel_shoulder.yaml",
+        "spherical-shoulder/parallel-shoulder",
+    ),
+    (
+        "shoulder_intersecting_elbow.yaml",
+        "spherical-shoulder/intersecting-elbow",
+    ),
+    (
+        "shoulder_prismatic_reach.yaml",
+        "spherical-shoulder/prismatic-reach",
+    ),
+    ("three_parallel_reversed.yaml", "three-parallel/reversed"),
+    (
+        "position_intersecting_shoulder.yaml",
+        "position/intersecting-shoulder",
+    ),
+    (
+        "position_parallel_shoulder.yaml",
+        "position/parallel-shoulder",
+    ),
+    (
+        "position_intersecting_elbow.yaml",
+        "position/intersecting-elbow",
+    ),
+    ("position_prismatic_reach.yaml", "position/prismatic-reach"),
+];
+
+#[test]
+fn every_test_robot_reaches_its_class() {
+    let dir = workspace_root().join("tests/robots");
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .expect("tests/robots")
+        .flatten()
+        .filter_map(|e| e.file_name().to_str().map(str::to_string))
+        .filter(|name| name.ends_with(".yaml"))
+        .collect();
+    files.sort();
+    let mut listed: Vec<String> = TEST_ROBOTS.iter().map(|(f, _)| f.to_string()).collect();
+    listed.sort();
+    assert_eq!(files, listed, "a test robot was added or removed: update TEST_ROBOTS");
+    for (file, class) in TEST_ROBOTS {
+        let model = kinc::front::load(dir.join(file)).model.expect("valid robot");
+        let chain = model.main_chain().expect("a main chain");
+        let analysis = kinc::ik::Analysis::of(&chain);
+        assert_eq!(analysis.class_id(), *class, "{file}: {:?}", analysis.relations);
+        assert!(analysis.plan.is_some(), "{file}: {:?}", analysis.reason);
     }
 }

@@ -268,8 +268,14 @@ impl<const N: usize> Sink<N> for Collect<N> {
     }
 }
 
-/// Every solution a 96-start numeric search finds for `target` (the whole pose).
-fn numeric_search<const N: usize>(chain: &Chain, target: &Frame) -> Vec<Vec<f64>> {
+/// Every solution a 96-start numeric search finds for `target` under `task`, with joint `hold`
+/// (the caller-given joint of a 7-DOF arm) kept at the value given with it.
+fn numeric_search<const N: usize>(
+    chain: &Chain,
+    task: &kinc_runtime::ik::Task,
+    target: &Frame,
+    hold: Option<(usize, f64)>,
+) -> Vec<Vec<f64>> {
     let fk = |q: &[f64; N]| kinc::eval::fk(chain, q).to_matrix();
     let jacobian = |q: &[f64; N]| {
         let j = kinc::eval::jacobian(chain, q);
@@ -283,21 +289,30 @@ fn numeric_search<const N: usize>(chain: &Chain, target: &Frame) -> Vec<Vec<f64>
     let exact = ExactChain {
         fk,
         jacobian,
-        task: &kinc_runtime::ik::Task::POSE,
+        task,
         lower: &lower,
         upper: &upper,
         revolute: &revolute,
-        hold: None,
+        hold: hold.map(|(joint, _)| joint),
         fk_sincos: None,
     };
-    let seeds: [[f64; N]; 96] = kinc_runtime::__private::seeds(&lower, &upper, &revolute);
+    let mut seeds: [[f64; N]; 96] = kinc_runtime::__private::seeds(&lower, &upper, &revolute);
+    if let Some((joint, value)) = hold {
+        for seed in &mut seeds {
+            seed[joint] = value;
+        }
+    }
     let mut out = Collect::<N>(Vec::new());
     kinc_runtime::__private::numeric::<N, 96, _, _>(&target.to_matrix(), &exact, &seeds, &mut out);
     out.0.into_iter().map(|q| q.to_vec()).collect()
 }
 
+/// Poses per chain in the completeness check.
+const COMPLETENESS_POSES: usize = 12;
+
 #[test]
 fn closed_forms_miss_nothing_a_numeric_search_finds() {
+    let mut report = Vec::new();
     for file in [
         "robots/ur5e.yaml",
         "robots/irb2400.yaml",
@@ -306,25 +321,50 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
         "robots/stanford.yaml",
         "robots/youbot.yaml",
         "robots/open_manipulator_x.yaml",
+        "robots/iiwa14.yaml",
+        "robots/panda.yaml",
+        "robots/gen3.yaml",
+        "tests/robots/wrist_intersecting_shoulder.yaml",
+        "tests/robots/wrist_parallel_shoulder.yaml",
+        "tests/robots/wrist_intersecting_elbow.yaml",
+        "tests/robots/shoulder_parallel_elbow.yaml",
+        "tests/robots/shoulder_intersecting_shoulder.yaml",
+        "tests/robots/shoulder_parallel_shoulder.yaml",
+        "tests/robots/shoulder_intersecting_elbow.yaml",
+        "tests/robots/shoulder_prismatic_reach.yaml",
+        "tests/robots/three_parallel_reversed.yaml",
+        "tests/robots/position_intersecting_shoulder.yaml",
+        "tests/robots/position_parallel_shoulder.yaml",
+        "tests/robots/position_intersecting_elbow.yaml",
+        "tests/robots/position_prismatic_reach.yaml",
     ] {
         let chain = chain_of(file);
         let analysis = Analysis::of(&chain);
         let solver = Solver::new(&chain, &analysis);
         let mut random = rng(5);
-        let mut found_by_search = 0;
-        for _ in 0..12 {
+        let (mut found_by_search, mut sources_found) = (0, 0);
+        for _ in 0..COMPLETENESS_POSES {
             let q = random_configuration(&chain, &mut random);
             let target = kinc::eval::fk(&chain, &q);
+            let hold = analysis.free.map(|f| (f, q[f]));
             let closed: Vec<Vec<f64>> = solver
-                .solve(&target, None)
+                .solve(&target, hold.map(|(_, v)| v))
                 .into_iter()
                 .map(|s| s.q)
                 .collect();
+            let task = &analysis.task;
             let found = match chain.dof() {
-                4 => numeric_search::<4>(&chain, &target),
-                5 => numeric_search::<5>(&chain, &target),
-                _ => numeric_search::<6>(&chain, &target),
+                3 => numeric_search::<3>(&chain, task, &target, hold),
+                4 => numeric_search::<4>(&chain, task, &target, hold),
+                5 => numeric_search::<5>(&chain, task, &target, hold),
+                6 => numeric_search::<6>(&chain, task, &target, hold),
+                _ => numeric_search::<7>(&chain, task, &target, hold),
             };
+            sources_found += usize::from(
+                found
+                    .iter()
+                    .any(|numeric| chain.same_configuration(numeric, &q, 1e-6)),
+            );
             for numeric in found {
                 found_by_search += 1;
                 assert!(
@@ -335,13 +375,17 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
                 );
             }
         }
-        // At least the source of each of the 12 poses (the OpenManipulator-X's limits leave
-        // one solution per pose; the 6R arms have several).
+        report.push(format!(
+            "{file}: {found_by_search} solutions found by the search, {sources_found}/{COMPLETENESS_POSES} sources"
+        ));
+        // The search must find the source configuration of most poses, or the check is empty:
+        // 96 starts reach the source of at least 10 of the 12 poses on every chain here.
         assert!(
-            found_by_search >= 12,
-            "{file}: the search found only {found_by_search} solutions"
+            sources_found >= 10,
+            "{file}: the search found the source of only {sources_found} of {COMPLETENESS_POSES} poses"
         );
     }
+    println!("{}", report.join("\n"));
 }
 
 #[test]

@@ -1,6 +1,7 @@
 //! kinc's integration tests, compiled as one test binary.
 mod classes;
 mod corpus;
+mod dh_arms;
 mod generated;
 mod ik;
 mod ik_cases;
