@@ -5,7 +5,8 @@
 //! The tables are those of `shared/reference/robot-parameters.md` section (a) (its sources:
 //! Universal Robots' DH article for the UR family, Corke's `mdl_puma560.m` and `mdl_stanford.m`,
 //! Franka's `control_parameters.rst`, the iiwa_stack xacros, the Kinova Gen3 user guide, the
-//! UFACTORY xArm 6 DH page and the fitted Lite 6 table). The comparison is of full poses
+//! UFACTORY xArm 6 DH page and the fitted Lite 6 table), and Corke's `mdl_cobra600.m` for the
+//! Cobra 600 SCARA. The comparison is of full poses
 //! (position and orientation), at random configurations within the limits, and at the zero
 //! pose, whose tool position is also written out by hand from the same numbers.
 
@@ -274,6 +275,19 @@ fn tables() -> Vec<Table> {
         ],
         tool: identity,
     });
+    // Adept Cobra 600 (a SCARA, robots/cobra600.urdf): Corke's mdl_cobra600.m, standard DH.
+    out.push(Table {
+        file: "cobra600.urdf",
+        convention: Convention::Standard,
+        base: identity,
+        rows: vec![
+            (R, 0.0, 0.387, 0.325, 0.0),
+            (R, 0.0, 0.0, 0.275, PI),
+            (P, 0.0, 0.0, 0.0, 0.0),
+            (R, 0.0, 0.0, 0.0, 0.0),
+        ],
+        tool: identity,
+    });
     out
 }
 
@@ -305,7 +319,11 @@ fn difference(kinc: &kinc::geom::Frame, oracle: &Matrix4<f64>) -> f64 {
 fn dh_arms_match_the_textbook_dh_product_of_their_published_tables() {
     let mut random = rng(5);
     let tables = tables();
-    assert_eq!(tables.len(), 15, "UR ×7, PUMA, Stanford, Panda, iiwa ×2, Gen3, xArm 6, Lite 6");
+    assert_eq!(
+        tables.len(),
+        16,
+        "UR ×7, PUMA, Stanford, Panda, iiwa ×2, Gen3, xArm 6, Lite 6, Cobra 600"
+    );
     for table in &tables {
         let chain = main_chain(table.file);
         let moving = table.rows.iter().filter(|row| row.0 != F).count();
@@ -398,6 +416,14 @@ fn the_dh_oracle_reproduces_hand_worked_poses() {
         "xarm6.yaml",
         &[0.0; 6],
         [0.207, 0.0, 0.112],
+        [0.0, 0.0, -1.0],
+    );
+    // Cobra 600 qz (Corke): the arm stretched along x, a1 + a2 = 0.6, tool 0.387 m up and
+    // pointing down (α2 = π).
+    check(
+        "cobra600.urdf",
+        &[0.0; 4],
+        [0.6, 0.0, 0.387],
         [0.0, 0.0, -1.0],
     );
     // Lite 6 zero: the upper arm a2 up, the forearm d4 back down and out by a3, the flange d6

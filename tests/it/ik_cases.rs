@@ -388,11 +388,33 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
     println!("{}", report.join("\n"));
 }
 
+/// The generated solution container holds every solution: at random poses of arms with up to
+/// eight solutions, nothing is truncated and the count equals the interpreter-driven solver's.
+macro_rules! check_capacity {
+    ($robot:ty, $file:expr) => {{
+        let chain = chain_of($file);
+        let analysis = Analysis::of(&chain);
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(17);
+        let mut most = 0;
+        for _ in 0..500 {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let s: Solutions<6, { <$robot>::IK_CAPACITY }> = <$robot>::ik(&target.to_isometry());
+            assert!(!s.truncated(), "{}: truncated at {q:?}", $file);
+            assert_eq!(s.len(), solver.solve(&target, None).len(), "{} at {q:?}", $file);
+            most = most.max(s.len());
+        }
+        // The container is sized for the most solutions the class has.
+        assert!(most <= <$robot>::IK_CAPACITY && most >= 4, "{}: {most}", $file);
+    }};
+}
+
 #[test]
 fn solutions_container_never_overflows_silently() {
-    let pose = Ur5e::fk(&[0.0; 6]);
-    let s: Solutions<6, { Ur5e::IK_CAPACITY }> = Ur5e::ik(&pose);
-    assert!(!s.truncated() && !s.is_empty());
+    check_capacity!(Ur5e, "robots/ur5e.yaml");
+    check_capacity!(Puma560, "robots/puma560.yaml");
+    check_capacity!(Irb2400, "robots/irb2400.yaml");
 }
 
 /// Small chains not in the library: a spatial 3R elbow arm and a planar RP arm.

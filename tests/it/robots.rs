@@ -11,7 +11,6 @@
 //! * Where a vendor's real URDF is a fixture (`tests/data/urdf/`), our file against it.
 
 use kinc::chain::Chain;
-use kinc::diag::Code;
 use kinc::eval::fk;
 use kinc::geom::Frame;
 use kinc::model::Model;
@@ -22,14 +21,6 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Configurations tried per robot in the randomized checks.
 const SAMPLES: usize = 200;
-
-/// Whether a load failed only because the URDF front-end is not written yet.
-fn urdf_front_end_missing(loaded: &kinc::front::Loaded) -> bool {
-    loaded
-        .diagnostics
-        .iter()
-        .any(|d| d.code == Code::UnknownFormat)
-}
 
 /// Loads `robots/<file>`, failing on any diagnostic.
 fn robot(file: &str) -> Model {
@@ -63,15 +54,9 @@ fn position_error(pose: &Frame, expected: [f64; 3]) -> f64 {
 fn every_robot_file_loads_without_diagnostics() {
     let files = robot_files();
     let mut robots = 0;
-    let mut skipped = Vec::new();
     for path in &files {
         let loaded = kinc::front::load(path);
         let shown = path.display();
-        if path.extension().is_some_and(|e| e == "urdf") && urdf_front_end_missing(&loaded) {
-            skipped.push(shown.to_string());
-            robots += 1;
-            continue;
-        }
         assert!(
             loaded.diagnostics.is_empty(),
             "{shown}:\n{}",
@@ -92,9 +77,6 @@ fn every_robot_file_loads_without_diagnostics() {
             let chain = model.main_chain().expect("a main chain");
             assert!(chain.dof() >= 1, "{shown}: empty main chain");
         }
-    }
-    if !skipped.is_empty() {
-        eprintln!("URDF front-end not available yet; not loaded: {skipped:?}");
     }
     assert!(robots >= 30, "only {robots} robots in robots/");
 }
@@ -615,6 +597,71 @@ fn dh_rows_carry_the_published_limits() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Pan-pitch arms: the closed-form FK of a base pan and parallel pitch joints
+// ---------------------------------------------------------------------------------------------
+
+/// A rotation by `angle` about the unit axis `axis`.
+fn about(axis: Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    *nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle).matrix()
+}
+
+/// Checks the whole pose of `file`'s main chain against `oracle` (rotation, position) at random
+/// configurations.
+fn check_closed_form(file: &str, seed: u64, oracle: impl Fn(&[f64]) -> (Matrix3<f64>, Vector3<f64>)) {
+    let chain = robot(file).main_chain().expect("a main chain");
+    let mut rng = rng(seed);
+    for _ in 0..SAMPLES {
+        let q = random_configuration(&chain, &mut rng);
+        let got = fk(&chain, &q);
+        let (rotation, position) = oracle(&q);
+        let e = (got.rotation - rotation)
+            .abs()
+            .max()
+            .max((got.translation - position).abs().max());
+        assert!(e < 1e-12, "{file} at {q:?}: differs by {e:e}\n{got:?}\n{rotation}{position}");
+    }
+}
+
+#[test]
+fn open_manipulator_x_matches_its_pan_pitch_closed_form() {
+    // open_manipulator_x.urdf.xacro: pan about z at (0.012, 0, 0.017); the pitch joints turn
+    // about y, so their angles add: the upper arm (0.024, 0, 0.128) at q2, the forearm
+    // (0.124, 0, 0) at q2 + q3, the tool (0.126, 0, 0) at q2 + q3 + q4; shoulder 0.0595 up.
+    let (y, z) = (Vector3::y(), Vector3::z());
+    check_closed_form("open_manipulator_x.yaml", 8, |q| {
+        let pan = about(z, q[0]);
+        let (b2, b3, b4) = (q[1], q[1] + q[2], q[1] + q[2] + q[3]);
+        let arm = about(y, b2) * Vector3::new(0.024, 0.0, 0.128)
+            + about(y, b3) * Vector3::new(0.124, 0.0, 0.0)
+            + about(y, b4) * Vector3::new(0.126, 0.0, 0.0);
+        let position = Vector3::new(0.012, 0.0, 0.017) + pan * (Vector3::new(0.0, 0.0, 0.0595) + arm);
+        (pan * about(y, b4), position)
+    });
+}
+
+#[test]
+fn youbot_matches_its_pan_pitch_roll_closed_form() {
+    // youbot_description arm.urdf.xacro: joints 1 and 5 turn about −z (so the yaw is
+    // 170° − q1 and the roll 167.5° − q5, the roll's sign being the one under test), joints
+    // 2–4 about +y from the origin pitches −65°, +146°, −102.5° (the pitches add).
+    let deg = PI / 180.0;
+    let (y, z) = (Vector3::y(), Vector3::z());
+    check_closed_form("youbot.yaml", 9, |q| {
+        let yaw = about(z, 170.0 * deg - q[0]);
+        let b2 = q[1] - 65.0 * deg;
+        let b3 = b2 + q[2] + 146.0 * deg;
+        let b4 = b3 + q[3] - 102.5 * deg;
+        let arm = Vector3::new(0.033, 0.0, 0.019)
+            + about(y, b2) * Vector3::new(0.0, 0.0, 0.155)
+            + about(y, b3) * Vector3::new(0.0, 0.0, 0.135)
+            + about(y, b4) * Vector3::new(-0.002, 0.0, 0.130);
+        let position = Vector3::new(0.024, 0.0, 0.096) + yaw * arm;
+        let rotation = yaw * about(y, b4) * about(z, 167.5 * deg - q[4]);
+        (rotation, position)
+    });
+}
+
+// ---------------------------------------------------------------------------------------------
 // Published reference poses
 // ---------------------------------------------------------------------------------------------
 
@@ -910,40 +957,4 @@ fn gen3_matches_the_kortex_urdf() {
         0.7e-3,
         None,
     );
-}
-
-#[test]
-fn cobra600_urdf_matches_corke_dh() {
-    let path = workspace_root().join("robots/cobra600.urdf");
-    let loaded = kinc::front::load(&path);
-    if urdf_front_end_missing(&loaded) {
-        eprintln!("URDF front-end not available yet; cobra600.urdf not checked");
-        return;
-    }
-    assert!(loaded.diagnostics.is_empty(), "{}", loaded.render(false));
-    let chain = loaded.model.expect("model").main_chain().expect("chain");
-    let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names, ["joint_1", "joint_2", "joint_3", "joint_4"]);
-    // Corke RTB mdl_cobra600.m, standard DH.
-    let table = table(
-        Convention::Standard,
-        Frame::identity(),
-        &[
-            (R, 0.0, 0.387, 0.325, 0.0),
-            (R, 0.0, 0.0, 0.275, PI),
-            (P, 0.0, 0.0, 0.0, 0.0),
-            (C, 0.0, 0.0, 0.0, 0.0),
-        ],
-        None,
-    );
-    // qz: the arm stretched along x, tool 0.387 m up.
-    assert!(position_error(&fk(&chain, &[0.0; 4]), [0.6, 0.0, 0.387]) < 1e-12);
-    let mut rng = rng(7);
-    for _ in 0..SAMPLES {
-        let q = random_configuration(&chain, &mut rng);
-        assert!(
-            fk(&chain, &q).max_difference(&dh_forward(&table, &q)) < 1e-12,
-            "{q:?}"
-        );
-    }
 }

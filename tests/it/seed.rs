@@ -115,7 +115,9 @@ fn exercise_5_planar_2r_eigenvalues_torques_and_inverse() {
             assert!(close(qdot[0], c12 / s2, 1e-9) && close(qdot[1], -(c1 + c12) / s2, 1e-9));
         }
         assert!(close(c.manipulability(), s2.abs(), 1e-12));
-        assert!(s12.is_finite());
+        // Eq. 4.17, row x of J: (-(l1s1 + l2s12), -l2s12).
+        let (s1, jx) = (q[0].sin(), c.jacobian.row(0));
+        assert!(close(jx[0], -(s1 + s12), 1e-12) && close(jx[1], -s12, 1e-12));
     }
 }
 
@@ -410,8 +412,52 @@ fn figure_4_8_workspace_of_the_planar_2r_arm() {
     assert!(picture.contains("class=\"limited\"") && picture.contains("human shoulder"));
 }
 
+/// The figures of `c` against their definitions, from an SVD of its Jacobian computed here:
+/// the eigenvalues of JJᵀ are the squared singular values (zero past the rank), with unit
+/// eigenvectors; the manipulability is their product's square root (Eq. 4.18); the velocity
+/// ellipsoid's half-lengths are √λ and the force ellipsoid's 1/√λ, infinite where λ = 0
+/// (Eq. 4.22).
+fn check_conditioning(c: &Conditioning, what: &str) {
+    let (m, n) = c.jacobian.shape();
+    let mut sigma: Vec<f64> = c.jacobian.clone().svd(false, false).singular_values.iter().copied().collect();
+    sigma.sort_by(|a, b| b.total_cmp(a));
+    sigma.resize(m, 0.0);
+    let scale = 1.0 + sigma[0] * sigma[0];
+    let jjt = &c.jacobian * c.jacobian.transpose();
+    assert_eq!(c.eigenvalues.len(), m, "{what}");
+    for (i, &lambda) in c.eigenvalues.iter().enumerate() {
+        assert!(
+            (lambda - sigma[i] * sigma[i]).abs() < 1e-9 * scale,
+            "{what}: λ{i} = {lambda}, σ{i}² = {}",
+            sigma[i] * sigma[i]
+        );
+        let v = c.eigenvectors.column(i);
+        assert!((v.norm() - 1.0).abs() < 1e-9, "{what}: eigenvector {i}");
+        assert!(
+            (&jjt * v - v * lambda).norm() < 1e-9 * scale,
+            "{what}: eigenvector {i} of λ = {lambda}"
+        );
+    }
+    let expected = if m <= n { sigma.iter().product() } else { 0.0 };
+    assert!(
+        (c.manipulability() - expected).abs() < 1e-9 * (1.0 + expected),
+        "{what}: manipulability {} vs {expected}",
+        c.manipulability()
+    );
+    let (velocity, force) = (c.velocity_ellipsoid(), c.force_ellipsoid());
+    for (i, (v, f)) in velocity.iter().zip(&force).enumerate() {
+        let lambda = c.eigenvalues[i];
+        assert!((v.length - lambda.sqrt()).abs() < 1e-12 * scale, "{what}: velocity axis {i}");
+        if lambda > 0.0 {
+            assert!((f.length * v.length - 1.0).abs() < 1e-9, "{what}: force axis {i}");
+        } else {
+            assert_eq!(f.length, f64::INFINITY, "{what}: force axis {i} at λ = 0");
+        }
+    }
+}
+
 /// What `kinc analyze`, `kinc workspace` and `kinc ellipsoids` compute, on every principal
-/// chain of every shipped robot: finite numbers and well-formed pictures.
+/// chain of every shipped robot: figures equal to their definitions and well-formed pictures.
 #[test]
 fn analysis_commands_work_on_every_shipped_robot() {
     let mut r = rng(2024);
@@ -429,16 +475,7 @@ fn analysis_commands_work_on_every_shipped_robot() {
             let q = random_configuration(&chain, &mut r);
             let task = TaskSpace::default_for(&chain);
             let c = Conditioning::at(&chain, &q, task).expect("analysable");
-            let finite = c
-                .eigenvalues
-                .iter()
-                .chain(&c.singular_values)
-                .all(|v| v.is_finite())
-                && c.manipulability().is_finite()
-                && c.eigenvectors.iter().all(|v| v.is_finite());
-            assert!(finite, "{name} {}", chain.label());
-            assert!(c.velocity_ellipsoid().iter().all(|a| a.length.is_finite()));
-            assert!(!c.force_ellipsoid().iter().any(|a| a.length.is_nan()));
+            check_conditioning(&c, &format!("{name} {}", chain.label()));
             let null = redundancy::null_space(&c.jacobian);
             assert!(
                 (&c.jacobian * &null).norm() < 1e-9,
