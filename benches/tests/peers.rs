@@ -94,22 +94,33 @@ fn opw_fk_equals_generated_and_ik_reaches_the_poses() {
     check_opw::<Kr6r9002>("kr6r900_2", "kr6r900_2.yaml");
 }
 
-#[test]
-fn k_ik_converges_to_the_poses() {
-    let chain = robots::chain("irb2400.yaml");
-    let configs = inputs::benchmark_configurations::<6>(&chain, "irb2400");
+/// `k`'s IK, from the seeds it is timed with, reaches the poses of `file`.
+fn check_k_ik<R: Kinematics<6>>(label: &str, file: &str) {
+    let chain = robots::chain(file);
+    let configs = inputs::benchmark_configurations::<6>(&chain, label);
     let k = KChain::new(&chain);
     let solver = k_peer::ik_solver();
     let seeds = inputs::nearby_seeds(&configs, run::K_IK_SEED_RADIUS);
-    let stats = ik::accuracy(&configs[..64], Irb2400::fk_matrix, |i, pose| {
+    let stats = ik::accuracy(&configs[..64], R::fk_matrix, |i, pose| {
         let target = k_peer::isometry_from_matrix(pose);
         k.ik(&solver, &seeds[i], &target).into_iter().collect()
     });
-    assert!(stats.solutions >= 60, "{stats:?}");
+    // A local solver from seeds within 0.1 rad: it converges from nearly every seed; its
+    // tolerance is k's own (1e-5).
+    assert!(stats.solutions >= 60, "{label}: {stats:?}");
     assert!(
         stats.max_position_error < 1e-5 && stats.max_rotation_error < 1e-5,
-        "{stats:?}"
+        "{label}: {stats:?}"
     );
+}
+
+#[test]
+fn k_ik_converges_to_the_poses_of_every_ik_robot() {
+    check_k_ik::<Irb2400>("irb2400", "irb2400.yaml");
+    check_k_ik::<Kr6r9002>("kr6r900_2", "kr6r900_2.yaml");
+    check_k_ik::<Irb6640>("irb6640", "irb6640.yaml");
+    check_k_ik::<Ur5>("ur5", "ur5.yaml");
+    assert_eq!(robots::IK_ROBOTS.len(), 4, "a robot was added to the IK group: check it here");
 }
 
 #[cfg(feature = "ik-geo")]
@@ -137,7 +148,7 @@ fn ik_geo_fk_equals_generated_and_ik_reaches_the_poses() {
 }
 
 /// kinc's own IK (the generated `ik_matrix`) on the IK robots: every solution reaches its
-/// pose and the source configuration is among them.
+/// pose and the source configuration of every pose is among them.
 fn check_kinc_ik<R: Kinematics<6>, S: AsRef<[[f64; 6]]>>(
     label: &str,
     file: &str,
@@ -148,9 +159,9 @@ fn check_kinc_ik<R: Kinematics<6>, S: AsRef<[[f64; 6]]>>(
     let stats = ik::accuracy(&configs[..CHECKED], R::fk_matrix, |_, pose| {
         kinc_ik(pose).as_ref().to_vec()
     });
-    assert!(stats.max_position_error < 1e-9, "{label}: {stats:?}");
-    assert!(stats.max_rotation_error < 1e-9, "{label}: {stats:?}");
-    assert!(stats.recovered >= CHECKED * 99 / 100, "{label}: {stats:?}");
+    assert!(stats.max_position_error < 1e-10, "{label}: {stats:?}");
+    assert!(stats.max_rotation_error < 1e-10, "{label}: {stats:?}");
+    assert_eq!(stats.recovered, CHECKED, "{label}: {stats:?}");
 }
 
 #[test]

@@ -6,9 +6,9 @@
 //! Universal Robots' DH article for the UR family, Corke's `mdl_puma560.m` and `mdl_stanford.m`,
 //! Franka's `control_parameters.rst`, the iiwa_stack xacros, the Kinova Gen3 user guide, the
 //! UFACTORY xArm 6 DH page and the fitted Lite 6 table), and Corke's `mdl_cobra600.m` for the
-//! Cobra 600 SCARA. The comparison is of full poses
-//! (position and orientation), at random configurations within the limits, and at the zero
-//! pose, whose tool position is also written out by hand from the same numbers.
+//! Cobra 600 SCARA. The comparison is of full poses (position and orientation), at the zero
+//! pose and at random configurations within the limits; the oracle itself is anchored to tool
+//! poses worked out by hand from the published numbers.
 
 use kinc::eval::fk;
 use kinc_tests::{random_configuration, rng, workspace_root};

@@ -78,6 +78,7 @@ impl ChainVisitor for IkCheck {
         let mut random = rng(0x1c ^ robot_file.len() as u64 ^ (K::TIP.len() as u64) << 8);
         let (mut recovered, mut solved, mut total_solutions) = (0usize, 0usize, 0usize);
         let mut missed_near_singular = 0usize;
+        let mut worst_residual: f64 = 0.0;
         for trip in 0..trips {
             let q: Vec<f64> = random_configuration(&chain, &mut random);
             let free = analysis.free.map_or(0.0, |f| q[f]);
@@ -89,6 +90,7 @@ impl ChainVisitor for IkCheck {
             solved += usize::from(!solutions.is_empty());
             for s in solutions {
                 let e = residual(&chain, &analysis.task, s, &matrix);
+                worst_residual = worst_residual.max(e);
                 if e > FK_TOLERANCE || s.iter().any(|x| !x.is_finite()) {
                     self.fail(format!(
                         "{label}: a solution has FK error {e:e} for q = {q:?}"
@@ -139,7 +141,7 @@ impl ChainVisitor for IkCheck {
             self.fail(format!("{label}: the numeric solver found solutions for only {solved} of {trips} reachable poses"));
         }
         self.report.push(format!(
-            "{label}: {recovered}/{trips} recovered ({missed_near_singular} near-singular misses), {solved} solved, {:.2} solutions per pose",
+            "{label}: {recovered}/{trips} recovered ({missed_near_singular} near-singular misses), {solved} solved, {:.2} solutions per pose, worst residual {worst_residual:.1e}",
             total_solutions as f64 / trips as f64
         ));
     }
