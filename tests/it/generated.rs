@@ -134,7 +134,6 @@ fn generated_kinematics_equal_the_evaluator() {
 /// through kinc.
 #[test]
 fn generated_constants_equal_the_published_limits_task_and_relations() {
-    use kinc_runtime::Kinematics;
     use kinc_runtime::ik::Task;
     use kinc_tests::robots::{
         panda::Panda, position_intersecting_elbow::PositionIntersectingElbow, ur5e::Ur5e,

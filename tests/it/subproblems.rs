@@ -82,6 +82,7 @@ proptest! {
         let constant = h.cross(&k).norm() * p_off.norm() < 1e-9 * (1.0 + h.norm() * p.norm());
         prop_assert!(constant || roots.as_slice().iter().any(|r| wrap(r.value - theta).abs() < 1e-4),
             "source {} not among {:?}", theta, roots.as_slice());
+    }
 
     #[test]
     fn line_sphere_roots_lie_on_the_sphere(a in vector(), h in axis(), t in -2.0..2.0f64) {
