@@ -17,10 +17,18 @@ pub mod robots {
     include!(concat!(env!("OUT_DIR"), "/all_robots.rs"));
 }
 
-/// The ratio of the smallest to the largest singular value of the chain's Jacobian at `q`,
-/// without the column of the caller-given joint `free` (0 at a singularity).
-pub fn conditioning(chain: &Chain, q: &[f64], free: Option<usize>) -> f64 {
-    let mut j = kinc::eval::jacobian(chain, q);
+/// The ratio of the smallest to the largest singular value of the chain's Jacobian at `q`, in
+/// the rows `task` constrains and without the column of the caller-given joint `free` (0 at a
+/// singularity of the task).
+pub fn conditioning(
+    chain: &Chain,
+    q: &[f64],
+    free: Option<usize>,
+    task: &kinc_runtime::ik::Task,
+) -> f64 {
+    let full = kinc::eval::jacobian(chain, q);
+    let rows = nalgebra::DMatrix::from_fn(task.count, 6, |r, c| task.rows[r][c]);
+    let mut j = rows * full;
     if let Some(f) = free {
         j = j.remove_column(f);
     }
