@@ -120,7 +120,11 @@ fn k_ik_converges_to_the_poses_of_every_ik_robot() {
     check_k_ik::<Kr6r9002>("kr6r900_2", "kr6r900_2.yaml");
     check_k_ik::<Irb6640>("irb6640", "irb6640.yaml");
     check_k_ik::<Ur5>("ur5", "ur5.yaml");
-    assert_eq!(robots::IK_ROBOTS.len(), 4, "a robot was added to the IK group: check it here");
+    assert_eq!(
+        robots::IK_ROBOTS.len(),
+        4,
+        "a robot was added to the IK group: check it here"
+    );
 }
 
 #[cfg(feature = "ik-geo")]

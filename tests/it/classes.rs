@@ -199,12 +199,22 @@ fn every_test_robot_reaches_its_class() {
     files.sort();
     let mut listed: Vec<String> = TEST_ROBOTS.iter().map(|(f, _)| f.to_string()).collect();
     listed.sort();
-    assert_eq!(files, listed, "a test robot was added or removed: update TEST_ROBOTS");
+    assert_eq!(
+        files, listed,
+        "a test robot was added or removed: update TEST_ROBOTS"
+    );
     for (file, class) in TEST_ROBOTS {
-        let model = kinc::front::load(dir.join(file)).model.expect("valid robot");
+        let model = kinc::front::load(dir.join(file))
+            .model
+            .expect("valid robot");
         let chain = model.main_chain().expect("a main chain");
         let analysis = kinc::ik::Analysis::of(&chain);
-        assert_eq!(analysis.class_id(), *class, "{file}: {:?}", analysis.relations);
+        assert_eq!(
+            analysis.class_id(),
+            *class,
+            "{file}: {:?}",
+            analysis.relations
+        );
         assert!(analysis.plan.is_some(), "{file}: {:?}", analysis.reason);
     }
 }

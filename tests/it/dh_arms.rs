@@ -101,7 +101,11 @@ impl Table {
             };
             pose *= link;
         }
-        assert!(values.next().is_none(), "{}: more values than joints", self.file);
+        assert!(
+            values.next().is_none(),
+            "{}: more values than joints",
+            self.file
+        );
         pose * self.tool
     }
 }

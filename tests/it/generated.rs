@@ -141,30 +141,52 @@ fn generated_constants_equal_the_published_limits_task_and_relations() {
     };
     use std::f64::consts::PI;
     let deg = PI / 180.0;
-    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12);
-    let some = |v: &[Option<f64>]| -> Vec<f64> { v.iter().map(|x| x.expect("a published value")).collect() };
+    let close = |a: &[f64], b: &[f64]| {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12)
+    };
+    let some = |v: &[Option<f64>]| -> Vec<f64> {
+        v.iter().map(|x| x.expect("a published value")).collect()
+    };
 
     assert!(close(&Ur5e::LOWER, &[-2.0 * PI; 6]) && close(&Ur5e::UPPER, &[2.0 * PI; 6]));
     assert!(close(&some(&Ur5e::VELOCITY), &[180.0 * deg; 6]));
-    assert!(close(&some(&Ur5e::EFFORT), &[150.0, 150.0, 150.0, 28.0, 28.0, 28.0]));
+    assert!(close(
+        &some(&Ur5e::EFFORT),
+        &[150.0, 150.0, 150.0, 28.0, 28.0, 28.0]
+    ));
     assert_eq!(Ur5e::TASK, Task::POSE);
     assert_eq!(Ur5e::IK_CLASS, "three-parallel");
     assert_eq!(Ur5e::IK_REASON, "");
     // Joints 5 and 6 meet at (a2 + a3, d4, d1 − d5) in base_link (UR's base turned by π).
     assert!(
-        Ur5e::IK_RELATIONS.contains("joints 2 (shoulder_lift_joint), 3 (elbow_joint), 4 (wrist_1_joint) are parallel")
-            && Ur5e::IK_RELATIONS.contains("joints 5 (wrist_2_joint), 6 (wrist_3_joint) meet at [0.8172, 0.1333, 0.0628]"),
+        Ur5e::IK_RELATIONS.contains(
+            "joints 2 (shoulder_lift_joint), 3 (elbow_joint), 4 (wrist_1_joint) are parallel"
+        ) && Ur5e::IK_RELATIONS.contains(
+            "joints 5 (wrist_2_joint), 6 (wrist_3_joint) meet at [0.8172, 0.1333, 0.0628]"
+        ),
         "{}",
         Ur5e::IK_RELATIONS
     );
 
     let panda_upper = [2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973];
-    let panda_lower = [-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973];
+    let panda_lower = [
+        -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973,
+    ];
     assert!(close(&Panda::LOWER, &panda_lower) && close(&Panda::UPPER, &panda_upper));
-    assert!(close(&some(&Panda::VELOCITY), &[2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]));
-    assert!(close(&some(&Panda::EFFORT), &[87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]));
+    assert!(close(
+        &some(&Panda::VELOCITY),
+        &[2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61]
+    ));
+    assert!(close(
+        &some(&Panda::EFFORT),
+        &[87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0]
+    ));
     assert_eq!(Panda::TASK, Task::POSE);
-    assert_eq!(Panda::FREE_JOINT, Some(6), "the Panda's last joint is the caller's");
+    assert_eq!(
+        Panda::FREE_JOINT,
+        Some(6),
+        "the Panda's last joint is the caller's"
+    );
 
     // xArm 6 (offset wrist): numeric, with the reason in words.
     assert_eq!(Xarm6::IK_CLASS, "numeric");

@@ -404,11 +404,20 @@ macro_rules! check_capacity {
             let target = kinc::eval::fk(&chain, &q);
             let s: Solutions<6, { <$robot>::IK_CAPACITY }> = <$robot>::ik(&target.to_isometry());
             assert!(!s.truncated(), "{}: truncated at {q:?}", $file);
-            assert_eq!(s.len(), solver.solve(&target, None).len(), "{} at {q:?}", $file);
+            assert_eq!(
+                s.len(),
+                solver.solve(&target, None).len(),
+                "{} at {q:?}",
+                $file
+            );
             most = most.max(s.len());
         }
         // The container is sized for the most solutions the class has.
-        assert!(most <= <$robot>::IK_CAPACITY && most >= 4, "{}: {most}", $file);
+        assert!(
+            most <= <$robot>::IK_CAPACITY && most >= 4,
+            "{}: {most}",
+            $file
+        );
     }};
 }
 
@@ -477,4 +486,3 @@ fn small_spatial_and_planar_arms_round_trip() {
         }
     }
 }
-

@@ -607,7 +607,11 @@ fn about(axis: Vector3<f64>, angle: f64) -> Matrix3<f64> {
 
 /// Checks the whole pose of `file`'s main chain against `oracle` (rotation, position) at random
 /// configurations.
-fn check_closed_form(file: &str, seed: u64, oracle: impl Fn(&[f64]) -> (Matrix3<f64>, Vector3<f64>)) {
+fn check_closed_form(
+    file: &str,
+    seed: u64,
+    oracle: impl Fn(&[f64]) -> (Matrix3<f64>, Vector3<f64>),
+) {
     let chain = robot(file).main_chain().expect("a main chain");
     let mut rng = rng(seed);
     for _ in 0..SAMPLES {
@@ -618,7 +622,10 @@ fn check_closed_form(file: &str, seed: u64, oracle: impl Fn(&[f64]) -> (Matrix3<
             .abs()
             .max()
             .max((got.translation - position).abs().max());
-        assert!(e < 1e-12, "{file} at {q:?}: differs by {e:e}\n{got:?}\n{rotation}{position}");
+        assert!(
+            e < 1e-12,
+            "{file} at {q:?}: differs by {e:e}\n{got:?}\n{rotation}{position}"
+        );
     }
 }
 
@@ -634,7 +641,8 @@ fn open_manipulator_x_matches_its_pan_pitch_closed_form() {
         let arm = about(y, b2) * Vector3::new(0.024, 0.0, 0.128)
             + about(y, b3) * Vector3::new(0.124, 0.0, 0.0)
             + about(y, b4) * Vector3::new(0.126, 0.0, 0.0);
-        let position = Vector3::new(0.012, 0.0, 0.017) + pan * (Vector3::new(0.0, 0.0, 0.0595) + arm);
+        let position =
+            Vector3::new(0.012, 0.0, 0.017) + pan * (Vector3::new(0.0, 0.0, 0.0595) + arm);
         (pan * about(y, b4), position)
     });
 }

@@ -419,7 +419,14 @@ fn figure_4_8_workspace_of_the_planar_2r_arm() {
 /// (Eq. 4.22).
 fn check_conditioning(c: &Conditioning, what: &str) {
     let (m, n) = c.jacobian.shape();
-    let mut sigma: Vec<f64> = c.jacobian.clone().svd(false, false).singular_values.iter().copied().collect();
+    let mut sigma: Vec<f64> = c
+        .jacobian
+        .clone()
+        .svd(false, false)
+        .singular_values
+        .iter()
+        .copied()
+        .collect();
     sigma.sort_by(|a, b| b.total_cmp(a));
     sigma.resize(m, 0.0);
     let scale = 1.0 + sigma[0] * sigma[0];
@@ -447,9 +454,15 @@ fn check_conditioning(c: &Conditioning, what: &str) {
     let (velocity, force) = (c.velocity_ellipsoid(), c.force_ellipsoid());
     for (i, (v, f)) in velocity.iter().zip(&force).enumerate() {
         let lambda = c.eigenvalues[i];
-        assert!((v.length - lambda.sqrt()).abs() < 1e-12 * scale, "{what}: velocity axis {i}");
+        assert!(
+            (v.length - lambda.sqrt()).abs() < 1e-12 * scale,
+            "{what}: velocity axis {i}"
+        );
         if lambda > 0.0 {
-            assert!((f.length * v.length - 1.0).abs() < 1e-9, "{what}: force axis {i}");
+            assert!(
+                (f.length * v.length - 1.0).abs() < 1e-9,
+                "{what}: force axis {i}"
+            );
         } else {
             assert_eq!(f.length, f64::INFINITY, "{what}: force axis {i} at λ = 0");
         }

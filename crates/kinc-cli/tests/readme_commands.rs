@@ -28,7 +28,8 @@ fn kinc(args: &[&str]) -> (Option<i32>, String, String) {
 fn json(args: &[&str]) -> Value {
     let (code, stdout, stderr) = kinc(args);
     assert_eq!(code, Some(0), "kinc {args:?}:\n{stdout}\n{stderr}");
-    serde_json::from_str(&stdout).unwrap_or_else(|e| panic!("kinc {args:?}: not JSON ({e}):\n{stdout}"))
+    serde_json::from_str(&stdout)
+        .unwrap_or_else(|e| panic!("kinc {args:?}: not JSON ({e}):\n{stdout}"))
 }
 
 fn numbers(v: &Value) -> Vec<f64> {
@@ -77,7 +78,10 @@ fn project_follows_the_pinhole_equations() {
     ]);
     let local = in_camera(p, 0.08, 0.1);
     let (u, v) = pixel(local);
-    assert!(close(&numbers(&report["camera_coordinates"]), &local, 1e-12), "{report}");
+    assert!(
+        close(&numbers(&report["camera_coordinates"]), &local, 1e-12),
+        "{report}"
+    );
     assert!((number(&report["u"]) - u).abs() < 1e-12, "{report}");
     assert!((number(&report["v"]) - v).abs() < 1e-12, "{report}");
     // The image is 128 px wide: |u| ≤ 64.
@@ -110,11 +114,18 @@ fn triangulate_recovers_a_projected_point() {
     // Each range is the pinhole's distance to the point.
     let distance = |y0: f64| ((p[0]).powi(2) + (p[1] - y0).powi(2) + p[2].powi(2)).sqrt();
     assert!(
-        close(&numbers(&report["ranges"]), &[distance(0.08), distance(-0.08)], 1e-9),
+        close(
+            &numbers(&report["ranges"]),
+            &[distance(0.08), distance(-0.08)],
+            1e-9
+        ),
         "{report}"
     );
     // The localizability bound: k = atan(pixel error / f), one pixel by default.
-    assert!((number(&report["k"]) - (1.0f64 / 64.0).atan()).abs() < 1e-15, "{report}");
+    assert!(
+        (number(&report["k"]) - (1.0f64 / 64.0).atan()).abs() < 1e-15,
+        "{report}"
+    );
 }
 
 #[test]
@@ -125,7 +136,10 @@ fn schema_prints_the_committed_json_schema() {
             .expect("schemas/kinc-robot.schema.json"),
     )
     .expect("the committed schema is JSON");
-    assert_eq!(printed, committed, "kinc schema and schemas/kinc-robot.schema.json differ");
+    assert_eq!(
+        printed, committed,
+        "kinc schema and schemas/kinc-robot.schema.json differ"
+    );
 }
 
 #[test]
@@ -140,9 +154,19 @@ fn generate_names_the_chain_it_is_asked_for() {
     ]);
     assert_eq!(code, Some(0), "{stderr}");
     assert!(code_text.contains("pub struct LeftArm;"), "{code_text}");
-    assert!(code_text.contains("const BASE: &'static str = \"base\";"), "{code_text}");
-    assert!(code_text.contains("const TIP: &'static str = \"left_endpoint\";"), "{code_text}");
-    assert_eq!(code_text.matches("pub struct ").count(), 1, "one chain only");
+    assert!(
+        code_text.contains("const BASE: &'static str = \"base\";"),
+        "{code_text}"
+    );
+    assert!(
+        code_text.contains("const TIP: &'static str = \"left_endpoint\";"),
+        "{code_text}"
+    );
+    assert_eq!(
+        code_text.matches("pub struct ").count(),
+        1,
+        "one chain only"
+    );
     // --name without --chain, and a name that is not a Rust type name: usage errors.
     let (code, _, stderr) = kinc(&["generate", "robots/roger.yaml", "--name", "LeftArm"]);
     assert_eq!(code, Some(2), "{stderr}");
@@ -177,8 +201,15 @@ fn analyze_gives_torques_and_encoder_resolution() {
     let (q1, q12) = (FRAC_PI_4, FRAC_PI_4 + FRAC_PI_2);
     // τ = Jᵀf for f = (0, −1): −(row y of J) = (−(l1c1 + l2c12), −l2c12).
     let tau = numbers(&report["torques"]["tau"]);
-    assert!(close(&tau, &[-(q1.cos() + q12.cos()), -q12.cos()], 1e-12), "{tau:?}");
-    assert!(close(&numbers(&report["torques"]["force"]), &[0.0, -1.0], 0.0));
+    assert!(
+        close(&tau, &[-(q1.cos() + q12.cos()), -q12.cos()], 1e-12),
+        "{tau:?}"
+    );
+    assert!(close(
+        &numbers(&report["torques"]["force"]),
+        &[0.0, -1.0],
+        0.0
+    ));
     // One tick is 2π/2⁸ and maps to √λᵢ·tick along eigenvector i, λ = (3 ± √5)/2.
     let tick = 2.0 * PI / 256.0;
     assert!((number(&report["encoder"]["tick"]) - tick).abs() < 1e-18);
@@ -190,7 +221,10 @@ fn analyze_gives_torques_and_encoder_resolution() {
         .iter()
         .map(|axis| number(&axis["length"]))
         .collect();
-    let expected = [((3.0 + s5) / 2.0).sqrt() * tick, ((3.0 - s5) / 2.0).sqrt() * tick];
+    let expected = [
+        ((3.0 + s5) / 2.0).sqrt() * tick,
+        ((3.0 - s5) / 2.0).sqrt() * tick,
+    ];
     assert!(close(&lengths, &expected, 1e-15), "{lengths:?}");
 }
 
@@ -212,17 +246,34 @@ fn ellipsoids_report_every_configuration_given() {
         assert!(close(&numbers(&entry["q"]), q, 0.0), "{entry}");
         let (c1, s1) = (q[0].cos(), q[0].sin());
         let (c12, s12) = ((q[0] + q[1]).cos(), (q[0] + q[1]).sin());
-        assert!(close(&numbers(&entry["tip"]), &[c1 + c12, s1 + s12], 1e-12), "{entry}");
+        assert!(
+            close(&numbers(&entry["tip"]), &[c1 + c12, s1 + s12], 1e-12),
+            "{entry}"
+        );
         // JJᵀ of the unit 2R: trace 3 + 2cos θ2, determinant sin² θ2.
         let (trace, det) = (3.0 + 2.0 * q[1].cos(), q[1].sin().powi(2));
         let root = (trace * trace - 4.0 * det).sqrt();
         let lambda = [(trace + root) / 2.0, (trace - root) / 2.0];
-        assert!(close(&numbers(&entry["eigenvalues"]), &lambda, 1e-12), "{entry}");
-        for (i, axis) in entry["velocity"].as_array().expect("axes").iter().enumerate() {
-            assert!((number(&axis["length"]) - lambda[i].sqrt()).abs() < 1e-12, "{entry}");
+        assert!(
+            close(&numbers(&entry["eigenvalues"]), &lambda, 1e-12),
+            "{entry}"
+        );
+        for (i, axis) in entry["velocity"]
+            .as_array()
+            .expect("axes")
+            .iter()
+            .enumerate()
+        {
+            assert!(
+                (number(&axis["length"]) - lambda[i].sqrt()).abs() < 1e-12,
+                "{entry}"
+            );
         }
         for (i, axis) in entry["force"].as_array().expect("axes").iter().enumerate() {
-            assert!((number(&axis["length"]) - 1.0 / lambda[i].sqrt()).abs() < 1e-9, "{entry}");
+            assert!(
+                (number(&axis["length"]) - 1.0 / lambda[i].sqrt()).abs() < 1e-9,
+                "{entry}"
+            );
         }
     }
 }
