@@ -247,7 +247,7 @@ fn ellipsoids_report_every_configuration_given() {
         let (c1, s1) = (q[0].cos(), q[0].sin());
         let (c12, s12) = ((q[0] + q[1]).cos(), (q[0] + q[1]).sin());
         assert!(
-            close(&numbers(&entry["tip"]), &[c1 + c12, s1 + s12], 1e-12),
+            close(&numbers(&entry["tip"]), &[c1 + c12, s1 + s12, 0.0], 1e-12),
             "{entry}"
         );
         // JJᵀ of the unit 2R: trace 3 + 2cos θ2, determinant sin² θ2.
