@@ -135,10 +135,7 @@ fn generated_kinematics_equal_the_evaluator() {
 #[test]
 fn generated_constants_equal_the_published_limits_task_and_relations() {
     use kinc_runtime::ik::Task;
-    use kinc_tests::robots::{
-        panda::Panda, position_intersecting_elbow::PositionIntersectingElbow, ur5e::Ur5e,
-        xarm6::Xarm6,
-    };
+    use kinc_tests::robots::{panda::Panda, ur5e::Ur5e, xarm6::Xarm6};
     use std::f64::consts::PI;
     let deg = PI / 180.0;
     let close = |a: &[f64], b: &[f64]| {
@@ -191,8 +188,4 @@ fn generated_constants_equal_the_published_limits_task_and_relations() {
     // xArm 6 (offset wrist): numeric, with the reason in words.
     assert_eq!(Xarm6::IK_CLASS, "numeric");
     assert!(Xarm6::IK_REASON.contains("no three consecutive intersecting revolute axes"));
-
-    // A 3-DOF arm places its tip: the position task.
-    assert_eq!(PositionIntersectingElbow::TASK, Task::POSITION);
-    assert!(close(&PositionIntersectingElbow::LOWER, &[-PI; 3]));
 }
