@@ -201,7 +201,7 @@ fn calibrated_robots_keep_their_class_and_exact_solutions() {
             {
                 // Within ~1e-3 of a singularity the ideal model's candidate splits the
                 // ill-conditioned joints arbitrarily and refinement may reach only a neighbour.
-                if conditioning(&chain, &q, analysis.free) < 1e-2 {
+                if conditioning(&chain, &q, analysis.free, &analysis.task) < 1e-2 {
                     missed_near_singular += 1;
                 } else {
                     missed += 1;
@@ -268,8 +268,14 @@ impl<const N: usize> Sink<N> for Collect<N> {
     }
 }
 
-/// Every solution a 96-start numeric search finds for `target` (the whole pose).
-fn numeric_search<const N: usize>(chain: &Chain, target: &Frame) -> Vec<Vec<f64>> {
+/// Every solution a 96-start numeric search finds for `target` under `task`, with joint `hold`
+/// (the caller-given joint of a 7-DOF arm) kept at the value given with it.
+fn numeric_search<const N: usize>(
+    chain: &Chain,
+    task: &kinc_runtime::ik::Task,
+    target: &Frame,
+    hold: Option<(usize, f64)>,
+) -> Vec<Vec<f64>> {
     let fk = |q: &[f64; N]| kinc::eval::fk(chain, q).to_matrix();
     let jacobian = |q: &[f64; N]| {
         let j = kinc::eval::jacobian(chain, q);
@@ -283,21 +289,30 @@ fn numeric_search<const N: usize>(chain: &Chain, target: &Frame) -> Vec<Vec<f64>
     let exact = ExactChain {
         fk,
         jacobian,
-        task: &kinc_runtime::ik::Task::POSE,
+        task,
         lower: &lower,
         upper: &upper,
         revolute: &revolute,
-        hold: None,
+        hold: hold.map(|(joint, _)| joint),
         fk_sincos: None,
     };
-    let seeds: [[f64; N]; 96] = kinc_runtime::__private::seeds(&lower, &upper, &revolute);
+    let mut seeds: [[f64; N]; 96] = kinc_runtime::__private::seeds(&lower, &upper, &revolute);
+    if let Some((joint, value)) = hold {
+        for seed in &mut seeds {
+            seed[joint] = value;
+        }
+    }
     let mut out = Collect::<N>(Vec::new());
     kinc_runtime::__private::numeric::<N, 96, _, _>(&target.to_matrix(), &exact, &seeds, &mut out);
     out.0.into_iter().map(|q| q.to_vec()).collect()
 }
 
+/// Poses per chain in the completeness check.
+const COMPLETENESS_POSES: usize = 12;
+
 #[test]
 fn closed_forms_miss_nothing_a_numeric_search_finds() {
+    let mut report = Vec::new();
     for file in [
         "robots/ur5e.yaml",
         "robots/irb2400.yaml",
@@ -306,25 +321,50 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
         "robots/stanford.yaml",
         "robots/youbot.yaml",
         "robots/open_manipulator_x.yaml",
+        "robots/iiwa14.yaml",
+        "robots/panda.yaml",
+        "robots/gen3.yaml",
+        "tests/robots/wrist_intersecting_shoulder.yaml",
+        "tests/robots/wrist_parallel_shoulder.yaml",
+        "tests/robots/wrist_intersecting_elbow.yaml",
+        "tests/robots/shoulder_parallel_elbow.yaml",
+        "tests/robots/shoulder_intersecting_shoulder.yaml",
+        "tests/robots/shoulder_parallel_shoulder.yaml",
+        "tests/robots/shoulder_intersecting_elbow.yaml",
+        "tests/robots/shoulder_prismatic_reach.yaml",
+        "tests/robots/three_parallel_reversed.yaml",
+        "tests/robots/position_intersecting_shoulder.yaml",
+        "tests/robots/position_parallel_shoulder.yaml",
+        "tests/robots/position_intersecting_elbow.yaml",
+        "tests/robots/position_prismatic_reach.yaml",
     ] {
         let chain = chain_of(file);
         let analysis = Analysis::of(&chain);
         let solver = Solver::new(&chain, &analysis);
         let mut random = rng(5);
-        let mut found_by_search = 0;
-        for _ in 0..12 {
+        let (mut found_by_search, mut sources_found) = (0, 0);
+        for _ in 0..COMPLETENESS_POSES {
             let q = random_configuration(&chain, &mut random);
             let target = kinc::eval::fk(&chain, &q);
+            let hold = analysis.free.map(|f| (f, q[f]));
             let closed: Vec<Vec<f64>> = solver
-                .solve(&target, None)
+                .solve(&target, hold.map(|(_, v)| v))
                 .into_iter()
                 .map(|s| s.q)
                 .collect();
+            let task = &analysis.task;
             let found = match chain.dof() {
-                4 => numeric_search::<4>(&chain, &target),
-                5 => numeric_search::<5>(&chain, &target),
-                _ => numeric_search::<6>(&chain, &target),
+                3 => numeric_search::<3>(&chain, task, &target, hold),
+                4 => numeric_search::<4>(&chain, task, &target, hold),
+                5 => numeric_search::<5>(&chain, task, &target, hold),
+                6 => numeric_search::<6>(&chain, task, &target, hold),
+                _ => numeric_search::<7>(&chain, task, &target, hold),
             };
+            sources_found += usize::from(
+                found
+                    .iter()
+                    .any(|numeric| chain.same_configuration(numeric, &q, 1e-6)),
+            );
             for numeric in found {
                 found_by_search += 1;
                 assert!(
@@ -335,20 +375,57 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
                 );
             }
         }
-        // At least the source of each of the 12 poses (the OpenManipulator-X's limits leave
-        // one solution per pose; the 6R arms have several).
+        report.push(format!(
+            "{file}: {found_by_search} solutions found by the search, {sources_found}/{COMPLETENESS_POSES} sources"
+        ));
+        // The check is empty unless the search finds solutions: at least one per pose, and
+        // the source of a quarter of the poses. A 96-start local search reaches a given one of
+        // up to 8 solutions (16 with the ±2π variants) only at some poses: measured 3 to 12
+        // sources of 12, and 12 to 73 solutions, over these chains.
         assert!(
-            found_by_search >= 12,
-            "{file}: the search found only {found_by_search} solutions"
+            found_by_search >= COMPLETENESS_POSES && sources_found * 4 >= COMPLETENESS_POSES,
+            "{file}: the search found {found_by_search} solutions, the source of {sources_found} of {COMPLETENESS_POSES} poses"
         );
     }
+    println!("{}", report.join("\n"));
+}
+
+/// The generated solution container holds every solution: at random poses of arms with up to
+/// eight solutions, nothing is truncated and the count equals the interpreter-driven solver's.
+macro_rules! check_capacity {
+    ($robot:ty, $file:expr) => {{
+        let chain = chain_of($file);
+        let analysis = Analysis::of(&chain);
+        let solver = Solver::new(&chain, &analysis);
+        let mut random = rng(17);
+        let mut most = 0;
+        for _ in 0..500 {
+            let q = random_configuration(&chain, &mut random);
+            let target = kinc::eval::fk(&chain, &q);
+            let s: Solutions<6, { <$robot>::IK_CAPACITY }> = <$robot>::ik(&target.to_isometry());
+            assert!(!s.truncated(), "{}: truncated at {q:?}", $file);
+            assert_eq!(
+                s.len(),
+                solver.solve(&target, None).len(),
+                "{} at {q:?}",
+                $file
+            );
+            most = most.max(s.len());
+        }
+        // The container is sized for the most solutions the class has.
+        assert!(
+            most <= <$robot>::IK_CAPACITY && most >= 4,
+            "{}: {most}",
+            $file
+        );
+    }};
 }
 
 #[test]
 fn solutions_container_never_overflows_silently() {
-    let pose = Ur5e::fk(&[0.0; 6]);
-    let s: Solutions<6, { Ur5e::IK_CAPACITY }> = Ur5e::ik(&pose);
-    assert!(!s.truncated() && !s.is_empty());
+    check_capacity!(Ur5e, "robots/ur5e.yaml");
+    check_capacity!(Puma560, "robots/puma560.yaml");
+    check_capacity!(Irb2400, "robots/irb2400.yaml");
 }
 
 /// Small chains not in the library: a spatial 3R elbow arm and a planar RP arm.

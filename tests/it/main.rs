@@ -2,6 +2,7 @@
 mod classes;
 mod compiles;
 mod corpus;
+mod dh_arms;
 mod generated;
 mod hostile;
 mod ik;

@@ -6,17 +6,13 @@
 //! * The OPW arms against the OPW forward kinematics, implemented here from the paper
 //!   (Brandstötter, Angerer, Hofbaur 2014; parameter semantics of `opw_kinematics`), with the
 //!   parameters re-typed from `robot-parameters.md` section (a2).
-//! * The DH arms against the DH product of their tables, re-typed from `robot-parameters.md`
-//!   section (a) and built with `kinc::front::dh`.
+//! * The DH arms' published limits (their forward kinematics: `dh_arms.rs`).
 //! * Published reference poses (zero poses, ready poses) against the numbers of their sources.
 //! * Where a vendor's real URDF is a fixture (`tests/data/urdf/`), our file against it.
 
 use kinc::chain::Chain;
-use kinc::diag::Code;
 use kinc::eval::fk;
-use kinc::front::dh::{Convention, DhRow, DhTable};
 use kinc::geom::Frame;
-use kinc::ir::JointKind;
 use kinc::model::Model;
 use kinc_tests::{fixture, random_configuration, rng, robot_files, workspace_root};
 use nalgebra::{Matrix3, Vector3};
@@ -25,14 +21,6 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Configurations tried per robot in the randomized checks.
 const SAMPLES: usize = 200;
-
-/// Whether a load failed only because the URDF front-end is not written yet.
-fn urdf_front_end_missing(loaded: &kinc::front::Loaded) -> bool {
-    loaded
-        .diagnostics
-        .iter()
-        .any(|d| d.code == Code::UnknownFormat)
-}
 
 /// Loads `robots/<file>`, failing on any diagnostic.
 fn robot(file: &str) -> Model {
@@ -66,15 +54,9 @@ fn position_error(pose: &Frame, expected: [f64; 3]) -> f64 {
 fn every_robot_file_loads_without_diagnostics() {
     let files = robot_files();
     let mut robots = 0;
-    let mut skipped = Vec::new();
     for path in &files {
         let loaded = kinc::front::load(path);
         let shown = path.display();
-        if path.extension().is_some_and(|e| e == "urdf") && urdf_front_end_missing(&loaded) {
-            skipped.push(shown.to_string());
-            robots += 1;
-            continue;
-        }
         assert!(
             loaded.diagnostics.is_empty(),
             "{shown}:\n{}",
@@ -95,9 +77,6 @@ fn every_robot_file_loads_without_diagnostics() {
             let chain = model.main_chain().expect("a main chain");
             assert!(chain.dof() >= 1, "{shown}: empty main chain");
         }
-    }
-    if !skipped.is_empty() {
-        eprintln!("URDF front-end not available yet; not loaded: {skipped:?}");
     }
     assert!(robots >= 30, "only {robots} robots in robots/");
 }
@@ -548,268 +527,8 @@ fn opw_arms_match_the_opw_forward_kinematics() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// DH arms
+// DH arms (their forward kinematics against a textbook oracle: tests/it/dh_arms.rs)
 // ---------------------------------------------------------------------------------------------
-
-/// One re-typed row: kind, θ (offset), d, a, α (metres, radians).
-type Row = (JointKind, f64, f64, f64, f64);
-
-const R: JointKind = JointKind::Revolute;
-const C: JointKind = JointKind::Continuous;
-const P: JointKind = JointKind::Prismatic;
-const F: JointKind = JointKind::Fixed;
-
-fn table(convention: Convention, base: Frame, rows: &[Row], tool: Option<Frame>) -> DhTable {
-    let mut t = DhTable::new(convention);
-    t.base = base;
-    for (i, &(kind, theta, d, a, alpha)) in rows.iter().enumerate() {
-        t.rows.push(DhRow::new(
-            format!("j{i}"),
-            format!("l{i}"),
-            kind,
-            theta,
-            d,
-            a,
-            alpha,
-        ));
-    }
-    t.tool = tool.map(|f| ("tool".to_string(), f));
-    t
-}
-
-/// The UR rows from robot-parameters.md: d1, a2, a3, d4, d5, d6.
-fn ur_rows([d1, a2, a3, d4, d5, d6]: [f64; 6]) -> Vec<Row> {
-    vec![
-        (R, 0.0, d1, 0.0, FRAC_PI_2),
-        (R, 0.0, 0.0, a2, 0.0),
-        (R, 0.0, 0.0, a3, 0.0),
-        (R, 0.0, d4, 0.0, FRAC_PI_2),
-        (R, 0.0, d5, 0.0, -FRAC_PI_2),
-        (R, 0.0, d6, 0.0, 0.0),
-    ]
-}
-
-const UR: [(&str, [f64; 6]); 7] = [
-    (
-        "ur3.yaml",
-        [0.1519, -0.24365, -0.21325, 0.11235, 0.08535, 0.0819],
-    ),
-    (
-        "ur5.yaml",
-        [0.089159, -0.425, -0.39225, 0.10915, 0.09465, 0.0823],
-    ),
-    (
-        "ur10.yaml",
-        [0.1273, -0.612, -0.5723, 0.163941, 0.1157, 0.0922],
-    ),
-    (
-        "ur3e.yaml",
-        [0.15185, -0.24355, -0.2132, 0.13105, 0.08535, 0.0921],
-    ),
-    (
-        "ur5e.yaml",
-        [0.1625, -0.425, -0.3922, 0.1333, 0.0997, 0.0996],
-    ),
-    (
-        "ur10e.yaml",
-        [0.1807, -0.6127, -0.57155, 0.17415, 0.11985, 0.11655],
-    ),
-    (
-        "ur16e.yaml",
-        [0.1807, -0.4784, -0.36, 0.17415, 0.11985, 0.11655],
-    ),
-];
-
-const UR_JOINTS: [&str; 6] = [
-    "shoulder_pan_joint",
-    "shoulder_lift_joint",
-    "elbow_joint",
-    "wrist_1_joint",
-    "wrist_2_joint",
-    "wrist_3_joint",
-];
-
-fn rz(angle: f64) -> Frame {
-    Frame::xyz_rpy([0.0; 3], [0.0, 0.0, angle])
-}
-
-/// Every DH robot: file, chain variables, and its table re-typed from robot-parameters.md.
-fn dh_robots() -> Vec<(&'static str, Vec<String>, DhTable)> {
-    let names = |prefix: &str, n: usize| -> Vec<String> {
-        (1..=n).map(|i| format!("{prefix}{i}")).collect()
-    };
-    let mut out = Vec::new();
-    for (file, dims) in UR {
-        out.push((
-            file,
-            UR_JOINTS.iter().map(|s| s.to_string()).collect(),
-            table(Convention::Standard, rz(PI), &ur_rows(dims), None),
-        ));
-    }
-    out.push((
-        "puma560.yaml",
-        names("joint", 6),
-        table(
-            Convention::Standard,
-            Frame::identity(),
-            &[
-                (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.4318, 0.0),
-                (R, 0.0, 0.15005, 0.0203, -FRAC_PI_2),
-                (R, 0.0, 0.4318, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, -FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, 0.0),
-            ],
-            None,
-        ),
-    ));
-    out.push((
-        "stanford.yaml",
-        names("joint", 6),
-        table(
-            Convention::Standard,
-            Frame::identity(),
-            &[
-                (R, 0.0, 0.412, 0.0, -FRAC_PI_2),
-                (R, 0.0, 0.154, 0.0, FRAC_PI_2),
-                (P, -FRAC_PI_2, 0.0, 0.0203, 0.0),
-                (R, 0.0, 0.0, 0.0, -FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, 0.0),
-            ],
-            Some(Frame::translation(Vector3::new(0.0, 0.0, 0.263))),
-        ),
-    ));
-    out.push((
-        "panda.yaml",
-        names("panda_joint", 7),
-        table(
-            Convention::Modified,
-            Frame::identity(),
-            &[
-                (R, 0.0, 0.333, 0.0, 0.0),
-                (R, 0.0, 0.0, 0.0, -FRAC_PI_2),
-                (R, 0.0, 0.316, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0825, FRAC_PI_2),
-                (R, 0.0, 0.384, -0.0825, -FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.088, FRAC_PI_2),
-                (F, 0.0, 0.107, 0.0, 0.0),
-            ],
-            None,
-        ),
-    ));
-    for (file, d1, d3, d5) in [
-        ("iiwa14.yaml", 0.36, 0.42, 0.4),
-        ("iiwa7.yaml", 0.34, 0.4, 0.4),
-    ] {
-        out.push((
-            file,
-            names("iiwa_joint_", 7),
-            table(
-                Convention::Standard,
-                Frame::identity(),
-                &[
-                    (R, 0.0, d1, 0.0, -FRAC_PI_2),
-                    (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                    (R, 0.0, d3, 0.0, FRAC_PI_2),
-                    (R, 0.0, 0.0, 0.0, -FRAC_PI_2),
-                    (R, 0.0, d5, 0.0, -FRAC_PI_2),
-                    (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                    (R, 0.0, 0.126, 0.0, 0.0),
-                ],
-                None,
-            ),
-        ));
-    }
-    out.push((
-        "gen3.yaml",
-        names("joint_", 7),
-        table(
-            Convention::Standard,
-            Frame::xyz_rpy([0.0; 3], [PI, 0.0, 0.0]),
-            &[
-                (C, 0.0, -0.2848, 0.0, FRAC_PI_2),
-                (R, PI, -0.0118, 0.0, FRAC_PI_2),
-                (C, PI, -0.4208, 0.0, FRAC_PI_2),
-                (R, PI, -0.0128, 0.0, FRAC_PI_2),
-                (C, PI, -0.3143, 0.0, FRAC_PI_2),
-                (R, PI, 0.0, 0.0, FRAC_PI_2),
-                (C, PI, -0.1674, 0.0, PI),
-            ],
-            None,
-        ),
-    ));
-    // xArm 6: the maker's table in mm, a2 and the offsets from their definitions.
-    let a2 = (284.5f64.powi(2) + 53.5f64.powi(2)).sqrt() / 1000.0;
-    let t2 = -(284.5f64 / 53.5).atan();
-    out.push((
-        "xarm6.yaml",
-        names("joint", 6),
-        table(
-            Convention::Standard,
-            Frame::identity(),
-            &[
-                (R, 0.0, 0.267, 0.0, -FRAC_PI_2),
-                (R, t2, 0.0, a2, 0.0),
-                (R, -t2, 0.0, 0.0775, -FRAC_PI_2),
-                (R, 0.0, 0.3425, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.076, -FRAC_PI_2),
-                (R, 0.0, 0.097, 0.0, 0.0),
-            ],
-            None,
-        ),
-    ));
-    out.push((
-        "lite6.yaml",
-        names("joint", 6),
-        table(
-            Convention::Modified,
-            Frame::identity(),
-            &[
-                (R, 0.0, 0.2435, 0.0, 0.0),
-                (R, -FRAC_PI_2, 0.0, 0.0, -FRAC_PI_2),
-                (R, -FRAC_PI_2, 0.0, 0.2002, PI),
-                (R, 0.0, 0.22761, 0.087, FRAC_PI_2),
-                (R, 0.0, 0.0, 0.0, FRAC_PI_2),
-                (R, 0.0, 0.0625, 0.0, -FRAC_PI_2),
-            ],
-            None,
-        ),
-    ));
-    out
-}
-
-/// The DH product at the chain's variables (fixed rows take no variable).
-fn dh_forward(table: &DhTable, q: &[f64]) -> Frame {
-    let mut values = q.iter();
-    let per_row: Vec<f64> = table
-        .rows
-        .iter()
-        .map(|row| match row.kind {
-            JointKind::Fixed => 0.0,
-            _ => *values.next().expect("one value per moving row"),
-        })
-        .collect();
-    table.forward(&per_row)
-}
-
-#[test]
-fn dh_arms_match_the_dh_product_of_their_tables() {
-    let mut rng = rng(5);
-    for (file, names, table) in dh_robots() {
-        let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        let chain = main_chain(file, &names);
-        for _ in 0..SAMPLES {
-            let q = random_configuration(&chain, &mut rng);
-            let (got, expected) = (fk(&chain, &q), dh_forward(&table, &q));
-            assert!(
-                got.max_difference(&expected) < 1e-12,
-                "{file} at {q:?}:\n{got:?}\n{expected:?}"
-            );
-        }
-    }
-}
 
 #[test]
 fn dh_rows_carry_the_published_limits() {
@@ -875,6 +594,79 @@ fn dh_rows_carry_the_published_limits() {
             (None, None),
         ],
     );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pan-pitch arms: the closed-form FK of a base pan and parallel pitch joints
+// ---------------------------------------------------------------------------------------------
+
+/// A rotation by `angle` about the unit axis `axis`.
+fn about(axis: Vector3<f64>, angle: f64) -> Matrix3<f64> {
+    *nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_normalize(axis), angle).matrix()
+}
+
+/// Checks the whole pose of `file`'s main chain against `oracle` (rotation, position) at random
+/// configurations.
+fn check_closed_form(
+    file: &str,
+    seed: u64,
+    oracle: impl Fn(&[f64]) -> (Matrix3<f64>, Vector3<f64>),
+) {
+    let chain = robot(file).main_chain().expect("a main chain");
+    let mut rng = rng(seed);
+    for _ in 0..SAMPLES {
+        let q = random_configuration(&chain, &mut rng);
+        let got = fk(&chain, &q);
+        let (rotation, position) = oracle(&q);
+        let e = (got.rotation - rotation)
+            .abs()
+            .max()
+            .max((got.translation - position).abs().max());
+        assert!(
+            e < 1e-12,
+            "{file} at {q:?}: differs by {e:e}\n{got:?}\n{rotation}{position}"
+        );
+    }
+}
+
+#[test]
+fn open_manipulator_x_matches_its_pan_pitch_closed_form() {
+    // open_manipulator_x.urdf.xacro: pan about z at (0.012, 0, 0.017); the pitch joints turn
+    // about y, so their angles add: the upper arm (0.024, 0, 0.128) at q2, the forearm
+    // (0.124, 0, 0) at q2 + q3, the tool (0.126, 0, 0) at q2 + q3 + q4; shoulder 0.0595 up.
+    let (y, z) = (Vector3::y(), Vector3::z());
+    check_closed_form("open_manipulator_x.yaml", 8, |q| {
+        let pan = about(z, q[0]);
+        let (b2, b3, b4) = (q[1], q[1] + q[2], q[1] + q[2] + q[3]);
+        let arm = about(y, b2) * Vector3::new(0.024, 0.0, 0.128)
+            + about(y, b3) * Vector3::new(0.124, 0.0, 0.0)
+            + about(y, b4) * Vector3::new(0.126, 0.0, 0.0);
+        let position =
+            Vector3::new(0.012, 0.0, 0.017) + pan * (Vector3::new(0.0, 0.0, 0.0595) + arm);
+        (pan * about(y, b4), position)
+    });
+}
+
+#[test]
+fn youbot_matches_its_pan_pitch_roll_closed_form() {
+    // youbot_description arm.urdf.xacro: joints 1 and 5 turn about −z (so the yaw is
+    // 170° − q1 and the roll 167.5° − q5, the roll's sign being the one under test), joints
+    // 2–4 about +y from the origin pitches −65°, +146°, −102.5° (the pitches add).
+    let deg = PI / 180.0;
+    let (y, z) = (Vector3::y(), Vector3::z());
+    check_closed_form("youbot.yaml", 9, |q| {
+        let yaw = about(z, 170.0 * deg - q[0]);
+        let b2 = q[1] - 65.0 * deg;
+        let b3 = b2 + q[2] + 146.0 * deg;
+        let b4 = b3 + q[3] - 102.5 * deg;
+        let arm = Vector3::new(0.033, 0.0, 0.019)
+            + about(y, b2) * Vector3::new(0.0, 0.0, 0.155)
+            + about(y, b3) * Vector3::new(0.0, 0.0, 0.135)
+            + about(y, b4) * Vector3::new(-0.002, 0.0, 0.130);
+        let position = Vector3::new(0.024, 0.0, 0.096) + yaw * arm;
+        let rotation = yaw * about(y, b4) * about(z, 167.5 * deg - q[4]);
+        (rotation, position)
+    });
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1173,40 +965,4 @@ fn gen3_matches_the_kortex_urdf() {
         0.7e-3,
         None,
     );
-}
-
-#[test]
-fn cobra600_urdf_matches_corke_dh() {
-    let path = workspace_root().join("robots/cobra600.urdf");
-    let loaded = kinc::front::load(&path);
-    if urdf_front_end_missing(&loaded) {
-        eprintln!("URDF front-end not available yet; cobra600.urdf not checked");
-        return;
-    }
-    assert!(loaded.diagnostics.is_empty(), "{}", loaded.render(false));
-    let chain = loaded.model.expect("model").main_chain().expect("chain");
-    let names: Vec<&str> = chain.variables.iter().map(|v| v.name.as_str()).collect();
-    assert_eq!(names, ["joint_1", "joint_2", "joint_3", "joint_4"]);
-    // Corke RTB mdl_cobra600.m, standard DH.
-    let table = table(
-        Convention::Standard,
-        Frame::identity(),
-        &[
-            (R, 0.0, 0.387, 0.325, 0.0),
-            (R, 0.0, 0.0, 0.275, PI),
-            (P, 0.0, 0.0, 0.0, 0.0),
-            (C, 0.0, 0.0, 0.0, 0.0),
-        ],
-        None,
-    );
-    // qz: the arm stretched along x, tool 0.387 m up.
-    assert!(position_error(&fk(&chain, &[0.0; 4]), [0.6, 0.0, 0.387]) < 1e-12);
-    let mut rng = rng(7);
-    for _ in 0..SAMPLES {
-        let q = random_configuration(&chain, &mut rng);
-        assert!(
-            fk(&chain, &q).max_difference(&dh_forward(&table, &q)) < 1e-12,
-            "{q:?}"
-        );
-    }
 }
