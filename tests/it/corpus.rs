@@ -10,9 +10,10 @@ use std::path::Path;
 /// Files in the corpus folder that are not cases.
 const NOT_CASES: [&str; 2] = ["expected.txt", "README.md"];
 
-/// Codes no corpus file can produce: reading a file that cannot be read, and a code that no
-/// front-end emits (the format is sniffed when the extension is unknown).
-const NOT_FROM_FILES: [Code; 2] = [Code::Io, Code::UnknownFormat];
+/// Codes no corpus file can produce: reading a file that cannot be read or is over the size
+/// limit (tested in tests/budget.rs and the CLI tests), and a code that no front-end emits
+/// (the format is sniffed when the extension is unknown).
+const NOT_FROM_FILES: [Code; 3] = [Code::Io, Code::TooLarge, Code::UnknownFormat];
 
 /// Fewer files than this means cases were lost.
 const MIN_FILES: usize = 45;
