@@ -55,17 +55,12 @@ const EXPECTED: &[(&str, &str)] = &[
     ("ur3e.yaml", "three-parallel"),
     ("ur5.yaml", "three-parallel"),
     ("ur5e.yaml", "three-parallel"),
-    ("xarm6.yaml", "numeric"),
+    ("xarm6.yaml", "search/offset-wrist/reversed"),
     ("youbot.yaml", "pan-pitch-roll"),
 ];
 
 /// Chains solved numerically on purpose, with the words their reason must contain.
 const NUMERIC: &[(&str, &str, &str)] = &[
-    (
-        "xarm6.yaml",
-        "link_base:link_eef",
-        "no three consecutive intersecting",
-    ),
     ("roger.yaml", "world:left_eye", "redundant"),
     ("roger.yaml", "world:right_eye", "redundant"),
     ("roger.yaml", "world:left_forearm", "redundant"),
@@ -109,8 +104,8 @@ fn every_robot_has_its_expected_ik_class() {
                     assert!(reason.contains(why), "{name} {label}: {reason}");
                 }
                 None => assert!(
-                    analysis.plan.is_some(),
-                    "{name} {label} lost its closed form: {:?}",
+                    analysis.plan.is_some() || analysis.search.is_some(),
+                    "{name} {label} lost its closed form (or search class): {:?}",
                     analysis.reason
                 ),
             }
@@ -137,6 +132,7 @@ fn the_robot_table_lists_every_class() {
 /// Test robot in `tests/robots/` → the class of its main chain. Together with [`EXPECTED`] this
 /// reaches every closed-form class of the README's IK table.
 const TEST_ROBOTS: &[(&str, &str)] = &[
+    ("hostile_names.yaml", "planar-RR"),
     ("puma560_calibrated.yaml", "spherical-wrist/parallel-elbow"),
     ("ur5e_calibrated.yaml", "three-parallel"),
     (

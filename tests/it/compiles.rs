@@ -83,7 +83,8 @@ fn robots() -> Vec<(String, String, String, usize)> {
         (1, "revolute"),
         (13, "revolute"),
         (60, "continuous"),
-        (200, "revolute"),
+        // 200 DOF: rustc 1.95's LLVM still overflows its stack building the debug info of
+        // its dev build (a known gap of issue 11); see the release build below.
     ] {
         let name = format!("serial_{dof}");
         robots.push(yaml(&name, serial(&name, dof, kind), dof));

@@ -185,7 +185,7 @@ fn generated_constants_equal_the_published_limits_task_and_relations() {
         "the Panda's last joint is the caller's"
     );
 
-    // xArm 6 (offset wrist): numeric, with the reason in words.
-    assert_eq!(Xarm6::IK_CLASS, "numeric");
-    assert!(Xarm6::IK_REASON.contains("no three consecutive intersecting revolute axes"));
+    // xArm 6 (offset wrist): no closed form, a 1-D search.
+    assert_eq!(Xarm6::IK_CLASS, "search/offset-wrist/reversed");
+    assert_eq!(Xarm6::IK_METHOD, "search");
 }

@@ -117,10 +117,11 @@ fn items(code: &str) -> Vec<String> {
             types.push(s.ident.to_string());
         }
     }
-    let shown = |text: String| {
-        types.iter().enumerate().fold(text, |text, (i, t)| {
-            text.replace(t.as_str(), &format!("T{i}"))
-        })
+    // A type name becomes `T{i}` only where it is the whole name: a type `S` must not turn
+    // `Some` into `T0ome`.
+    let shown = |name: String| match types.iter().position(|t| *t == name) {
+        Some(i) => format!("T{i}"),
+        None => name,
     };
     let mut out = Vec::new();
     for item in &file.items {
@@ -131,7 +132,7 @@ fn items(code: &str) -> Vec<String> {
                     syn::Type::Path(p) => last(&p.path),
                     _ => "a type".to_string(),
                 };
-                out.push(shown(format!("impl {of:?} for {ty}")));
+                out.push(format!("impl {of:?} for {}", shown(ty)));
                 for inner in &block.items {
                     let name = match inner {
                         syn::ImplItem::Const(c) => format!("const {}", c.ident),
@@ -142,7 +143,7 @@ fn items(code: &str) -> Vec<String> {
                     out.push(format!("  {name}"));
                 }
             }
-            syn::Item::Struct(s) => out.push(shown(format!("struct {}", s.ident))),
+            syn::Item::Struct(s) => out.push(format!("struct {}", shown(s.ident.to_string()))),
             syn::Item::Const(c) => out.push(format!("const {}", c.ident)),
             syn::Item::Fn(f) => out.push(format!("fn {}", f.sig.ident)),
             _ => out.push("another item".to_string()),

@@ -100,7 +100,7 @@ impl Arm<'_> {
         {
             tally.inexact = 1;
         }
-        let c = conditioning(self.chain, source, self.free);
+        let c = conditioning(self.chain, source, self.free, self.task);
         // A nearly aligned joint pair is determined to about ε/σ_min by a pose rounded to ε.
         let tolerance = (1e-13 / c.max(1e-300)).max(1e-7);
         if !exact
@@ -120,7 +120,7 @@ impl Arm<'_> {
         }
         // A solution at a singularity (its own Jacobian rank-deficient) must say so.
         if answer.iter().any(|(s, singular)| {
-            *singular == Some(false) && conditioning(self.chain, s, self.free) < 1e-9
+            *singular == Some(false) && conditioning(self.chain, s, self.free, self.task) < 1e-9
         }) {
             tally.unflagged = 1;
         }

@@ -18,7 +18,7 @@ joints:
     type: revolute
     parent: "upper\e[2J\a"
     child: "fore\u202Earm"
-    axis: [0, 1, 0]
+    axis: [0, 0, 1]
     origin: {xyz: [0.5, 0, 0]}
     limits: {lower: -2, upper: 2}
 frames:

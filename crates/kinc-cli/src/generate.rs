@@ -38,11 +38,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         None if a.name.is_some() => return Err(Failure::Usage("--name needs --chain".into())),
         None => Selection::Principal,
     };
-    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection)
-        .map_err(|e| match e {
+    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection).map_err(
+        |e| match e {
             SelectionError::TypeName { .. } => Failure::Usage(format!("--name: {e}")),
             e => Failure::Usage(e.to_string()),
-        })?;
+        },
+    )?;
     for renamed in generated.chains.iter().filter_map(|c| c.renamed.as_ref()) {
         eprintln!("warning: {renamed}");
     }

@@ -993,6 +993,9 @@ fn info_says_exactly_for_ideal_geometry() {
         !numeric.stdout().contains("numeric (numeric)"),
         "{}",
         numeric.stdout()
+    );
+}
+
 #[test]
 fn analyze_inverts_the_jacobian_for_a_velocity() {
     // Exercise 5(a)i, Eq. 4.19 at θ = (π/4, π/2): θ̇ = [l2c12, −l1c1 − l2c12]/(l1 l2 s2) for

@@ -47,14 +47,16 @@ fn reports_and_diagnostics_escape_names() {
         assert_terminal_safe(&stdout, &format!("{args:?} stdout"));
         assert_terminal_safe(&stderr, &format!("{args:?} stderr"));
     }
-    // The warning about `j1`'s axis names it escaped, on one line.
+    // The warning about `j1`'s axis names it escaped, on one line; `info` lists the links,
+    // escaped.
     let (_, stdout, stderr) = kinc(&["validate", HOSTILE]);
     let all = format!("{stdout}{stderr}");
     assert!(
         all.contains("j1\\ncargo:rustc-env=KINC_INJECTED=1"),
         "{all}"
     );
-    assert!(all.contains("upper\\u{1b}[2J\\u{7}"), "{all}");
+    let (_, info, _) = kinc(&["info", HOSTILE]);
+    assert!(info.contains("upper\\u{1b}[2J\\u{7}"), "{info}");
 }
 
 #[test]

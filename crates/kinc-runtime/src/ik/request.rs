@@ -343,9 +343,27 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
             let a = task_jacobian(&self.chain.jacobian(&moved), &self.task, self.hold);
             let toward: [f64; N] = core::array::from_fn(|i| goal[i] - moved[i]);
             let step = nullspace::self_motion(&a, &self.task, &toward);
-            let size = step.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+            // Along the self-motion, the stretch within the limits, and in it the point
+            // nearest the full step.
+            let (mut from, mut to) = (f64::NEG_INFINITY, f64::INFINITY);
             for i in 0..N {
-                moved[i] = (moved[i] + step[i]).clamp(self.lower[i], self.upper[i]);
+                if step[i] != 0.0 {
+                    let (a, b) = (
+                        (self.lower[i] - moved[i]) / step[i],
+                        (self.upper[i] - moved[i]) / step[i],
+                    );
+                    from = from.max(a.min(b));
+                    to = to.min(a.max(b));
+                }
+            }
+            let t = if from <= to {
+                1.0f64.clamp(from, to)
+            } else {
+                1.0
+            };
+            let size = step.iter().fold(0.0f64, |m, s| m.max((t * s).abs()));
+            for i in 0..N {
+                moved[i] = (moved[i] + t * step[i]).clamp(self.lower[i], self.upper[i]);
             }
             let residual = refine(&mut moved, &self.target, &chain, REFINE_ITERATIONS);
             if residual.is_nan() || residual > ACCEPT {

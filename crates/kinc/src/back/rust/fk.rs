@@ -362,6 +362,7 @@ impl Emitter<'_> {
         }
     }
 
+    /// The argument of a `sin_cos` call: `q[i]`, scaled and offset (mimic joints).
     fn angle(&mut self, variable: usize, scale: f64, offset: f64) -> TokenStream {
         self.uses_q = true;
         let variable = Literal::usize_unsuffixed(variable);
@@ -370,15 +371,15 @@ impl Emitter<'_> {
             (true, true) => q,
             (true, false) => {
                 let o = float(offset);
-                quote!((#q + #o))
+                quote!(#q + #o)
             }
             (false, true) => {
                 let s = float(scale);
-                quote!((#s * #q))
+                quote!(#s * #q)
             }
             (false, false) => {
                 let (s, o) = (float(scale), float(offset));
-                quote!((#s * #q + #o))
+                quote!(#s * #q + #o)
             }
         }
     }
