@@ -414,7 +414,7 @@ macro_rules! check_capacity {
         }
         // The container is sized for the most solutions the class has.
         assert!(
-            most <= <$robot>::IK_CAPACITY && most >= 4,
+            (4..=<$robot>::IK_CAPACITY).contains(&most),
             "{}: {most}",
             $file
         );

@@ -227,7 +227,10 @@ fn stretched_elbows(chain: &Chain, q: &[f64]) -> Vec<f64> {
         g.dot(&along)
     };
     let v = &chain.variables[elbow];
-    let (lo, hi) = (v.lower.unwrap_or(-3.14), v.upper.unwrap_or(3.14));
+    let (lo, hi) = (
+        v.lower.unwrap_or(-std::f64::consts::PI),
+        v.upper.unwrap_or(std::f64::consts::PI),
+    );
     let mut roots = Vec::new();
     let steps = 720;
     for i in 0..steps {

@@ -421,25 +421,26 @@ fn shown_length(length: f64) -> String {
 fn check_limits(joint: &crate::ir::Joint, out: &mut Vec<Diagnostic>) {
     let l = &joint.limits;
     let span = joint.spans.limits;
-    if let (Some(lo), Some(hi)) = (l.lower, l.upper) {
-        if lo > hi && joint.kind != JointKind::Continuous {
-            let unit = if joint.kind == JointKind::Prismatic {
-                "m"
-            } else {
-                "rad"
-            };
-            out.push(
-                Diagnostic::error(
-                    Code::LimitsInverted,
-                    format!(
-                        "joint `{}` has lower limit {lo} {unit} above upper limit {hi} {unit}",
-                        joint.name
-                    ),
-                    span,
-                )
-                .with_hint("swap lower and upper"),
-            );
-        }
+    if let (Some(lo), Some(hi)) = (l.lower, l.upper)
+        && lo > hi
+        && joint.kind != JointKind::Continuous
+    {
+        let unit = if joint.kind == JointKind::Prismatic {
+            "m"
+        } else {
+            "rad"
+        };
+        out.push(
+            Diagnostic::error(
+                Code::LimitsInverted,
+                format!(
+                    "joint `{}` has lower limit {lo} {unit} above upper limit {hi} {unit}",
+                    joint.name
+                ),
+                span,
+            )
+            .with_hint("swap lower and upper"),
+        );
     }
     for (what, value) in [("velocity", l.velocity), ("effort", l.effort)] {
         if value.is_some_and(|v| v < 0.0) {

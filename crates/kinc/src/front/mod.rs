@@ -110,6 +110,7 @@ pub fn load_limited(path: impl AsRef<Path>, max_bytes: u64) -> Loaded {
 /// The bytes of a file of at most `max_bytes` bytes, read with that limit (so a device or a
 /// growing file is never read past it); otherwise the [`Code::Io`] or [`Code::TooLarge`]
 /// diagnostic saying why not.
+#[allow(clippy::result_large_err)] // one diagnostic per file read, returned once
 pub fn read_limited(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Diagnostic> {
     use std::io::Read;
     let shown = path.display();

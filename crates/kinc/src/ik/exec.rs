@@ -1346,13 +1346,13 @@ impl Executor {
             return Err(ExecError::TooManyVariables { dof });
         }
         let program = analysis.plan.as_ref().map(Program::compile).transpose()?;
-        if let Some(p) = &program {
-            if p.dof() != dof {
-                return Err(plan_error(format!(
-                    "it solves {} variables of a chain with {dof}",
-                    p.dof()
-                )));
-            }
+        if let Some(p) = &program
+            && p.dof() != dof
+        {
+            return Err(plan_error(format!(
+                "it solves {} variables of a chain with {dof}",
+                p.dof()
+            )));
         }
         let lower: Vec<f64> = chain
             .variables

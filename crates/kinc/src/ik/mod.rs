@@ -191,10 +191,10 @@ impl Analysis {
 /// The task a numeric solver uses: the full pose from six joints up, planar components for
 /// planar chains, the position otherwise.
 fn numeric_task(chain: &Chain) -> Task {
-    if let Ok(zero) = ZeroPose::of(chain) {
-        if let Some(normal) = planar_normal(&zero) {
-            return classes::planar_task(&normal, chain.dof() >= 3);
-        }
+    if let Ok(zero) = ZeroPose::of(chain)
+        && let Some(normal) = planar_normal(&zero)
+    {
+        return classes::planar_task(&normal, chain.dof() >= 3);
     }
     if chain.dof() >= 6 {
         Task::POSE

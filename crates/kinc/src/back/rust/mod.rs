@@ -208,7 +208,9 @@ fn chain_items(model: &Model, source: &str, named: &NamedChain) -> TokenStream {
         #[derive(Debug, Clone, Copy, Default)]
         pub struct #name;
 
-        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::unreadable_literal)]
+        // `eq_op`: a wrist step can hold `a·b − b·a` for a product the folder does not yet
+        // cancel (issue 10's Euler-angle wrists); it evaluates to zero.
+        #[allow(clippy::approx_constant, clippy::eq_op, clippy::excessive_precision, clippy::unreadable_literal)]
         impl #name {
             /// Number of joint variables.
             pub const DOF: usize = #n;

@@ -29,6 +29,7 @@ struct Declaration<'t> {
 
 /// An error when the entity references of `source` expand to more than
 /// [`MAX_ENTITY_EXPANSION`] bytes, located at the declaration that contributes most.
+#[allow(clippy::result_large_err)] // one diagnostic per file read, returned once
 pub(super) fn check(source: &SourceFile) -> Result<(), Diagnostic> {
     let text = source.text.as_str();
     let declarations = declarations(text);

@@ -1504,14 +1504,16 @@ fn binary(op: &str, a: &Value, b: &Value, range: &Range<usize>) -> Result<Value,
         }
         _ => return Err(type_error()),
     };
-    if let Value::Float(f) = value {
-        if f.is_infinite() && x.float().is_finite() && y.float().is_finite() {
-            return Err(error(
-                ErrorKind::Value,
-                format!("the result of {op} is too large for a float"),
-                range.clone(),
-            ));
-        }
+    if let Value::Float(f) = value
+        && f.is_infinite()
+        && x.float().is_finite()
+        && y.float().is_finite()
+    {
+        return Err(error(
+            ErrorKind::Value,
+            format!("the result of {op} is too large for a float"),
+            range.clone(),
+        ));
     }
     Ok(value)
 }

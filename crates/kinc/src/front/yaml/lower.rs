@@ -80,10 +80,10 @@ impl<'a> Lowering<'a> {
         if self.units.angle != 1.0 {
             robot.angle_unit = AngleUnit::Degree;
         }
-        if let Some(dh) = &file.dh {
-            if let Some(table) = self.dh_table(dh) {
-                table.append_to(&mut robot);
-            }
+        if let Some(dh) = &file.dh
+            && let Some(table) = self.dh_table(dh)
+        {
+            table.append_to(&mut robot);
         }
         for link in &file.links {
             robot.links.push(Link {
