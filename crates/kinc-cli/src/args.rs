@@ -152,7 +152,7 @@ pub fn shown_path(path: &Path) -> String {
     }
 }
 
-/// [`write`] of a command's output: `input` is the robot file read, which is never
+/// [`write()`] of a command's output: `input` is the robot file read, which is never
 /// overwritten (a usage error).
 pub fn write_output(path: &Path, contents: &str, input: &Path) -> Result<(), Failure> {
     if same_file(path, input) {
