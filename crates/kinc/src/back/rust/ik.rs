@@ -72,14 +72,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                     #body
                 }
             };
-            let solve = quote! {
-                let mut raw = #rt::__private::Candidates::<#n, #raw>::new();
-                Self::ik_candidates(target, free, &mut raw);
-                let mut out = #rt::ik::Solutions::new();
-                #rt::__private::finish(&raw, target, &exact, &mut out);
-                out
-            };
-            (raw, solve, candidates)
+            (raw.clone(), finish_candidates(&n, &raw), candidates)
         }
         None if analysis.search.is_some() => {
             let table = analysis.search.as_ref().map(search_table);
@@ -94,14 +87,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                     #rt::__private::search::offset_wrist(&Self::SEARCH, target, out);
                 }
             };
-            let solve = quote! {
-                let mut raw = #rt::__private::Candidates::<#n, #raw>::new();
-                Self::ik_candidates(target, free, &mut raw);
-                let mut out = #rt::ik::Solutions::new();
-                #rt::__private::finish(&raw, target, &exact, &mut out);
-                out
-            };
-            (raw, solve, candidates)
+            (raw.clone(), finish_candidates(&n, &raw), candidates)
         }
         None => {
             let seeds = crate::ik::NUMERIC_SEEDS;
@@ -283,6 +269,19 @@ fn search_table(table: &OffsetWrist) -> TokenStream {
             invert_target: #invert,
             outputs: [#(#outputs),*],
         }
+    }
+}
+
+/// The body of `ik_matrix` for chains with candidates (closed form or search): the
+/// candidates into a container of capacity `raw`, then the shared checks and limits.
+fn finish_candidates(n: &Literal, raw: &Literal) -> TokenStream {
+    let rt = quote!(::kinc_runtime);
+    quote! {
+        let mut raw = #rt::__private::Candidates::<#n, #raw>::new();
+        Self::ik_candidates(target, free, &mut raw);
+        let mut out = #rt::ik::Solutions::new();
+        #rt::__private::finish(&raw, target, &exact, &mut out);
+        out
     }
 }
 
