@@ -249,7 +249,9 @@ impl<const N: usize> IkRequest<N> {
                 if step.is_nan() || step <= 0.0 || !(to - from).is_finite() {
                     return;
                 }
-                let steps = ((to - from) / step).floor().min(MAX_SWEEP as f64) as usize;
+                // `as usize` truncates toward zero, which is the floor of this non-negative
+                // count (and `f64::floor` is not in `core`).
+                let steps = ((to - from) / step).min(MAX_SWEEP as f64) as usize;
                 for k in 0..=steps {
                     solver.collect(from + k as f64 * step, out);
                 }
