@@ -355,7 +355,7 @@ impl Chain {
         &self.k.info.ik_method
     }
 
-    /// Why the chain has no closed form (None when it has one).
+    /// Why the chain is solved numerically (None for closed-form and search classes).
     #[getter]
     fn ik_reason(&self) -> Option<&str> {
         self.k.info.ik_reason.as_deref()

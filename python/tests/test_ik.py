@@ -1,11 +1,11 @@
 """Inverse kinematics: round trips for several shipped robots (closed form, free joint,
-planar, numeric), nearest ordering, singular and unreachable poses, and input checking."""
+planar, search, numeric), nearest ordering, singular and unreachable poses, and input checking."""
 
 import numpy as np
 import pytest
 
 import kinc
-from conftest import chain, random_configurations, same_configuration
+from conftest import chain, random_configurations, robot_path, same_configuration
 
 # A solution's pose matches the target to this (kinc accepts a task error of at most 1e-10).
 POSE_TOLERANCE = 1e-9
@@ -74,15 +74,33 @@ def test_planar_2r_has_both_elbows():
         np.testing.assert_allclose(planar.fk(s)[:2, 3], pose[:2, 3], atol=1e-12)
 
 
-def test_numeric_chains_solve_too():
+def test_search_chains_give_the_source_configuration():
+    # The xArm 6's wrist is offset: no closed form, a one-dimensional search instead.
     xarm = chain("xarm6.yaml")
-    assert xarm.ik_method == "numeric"
-    for q in random_configurations(xarm, 3, 6):
+    assert xarm.ik_method == "search"
+    recovered = 0
+    configurations = random_configurations(xarm, 20, 6)
+    for q in configurations:
         pose = xarm.fk(q)
         solutions = xarm.ik(pose)
         assert len(solutions) >= 1
         for s in solutions.q:
             assert task_error(xarm, s, pose) < POSE_TOLERANCE
+        recovered += any(same_configuration(xarm, s, q, 1e-6) for s in solutions.q)
+    # The search finds the configuration the pose came from (99.8% of 1000 in the Rust tests).
+    assert recovered >= len(configurations) - 1
+
+
+def test_numeric_chains_solve_too():
+    # Roger's eye on the mobile base: a redundant planar chain, solved numerically.
+    eye = kinc.load(robot_path("roger.yaml")).chain("world", "left_eye")
+    assert eye.ik_method == "numeric"
+    for q in random_configurations(eye, 3, 6):
+        pose = eye.fk(q)
+        solutions = eye.ik(pose)
+        assert len(solutions) >= 1
+        for s in solutions.q:
+            np.testing.assert_allclose(eye.fk(s)[:2, 3], pose[:2, 3], atol=1e-9)
 
 
 def test_nearest_orders_by_distance_and_picks_the_nearest_turn(ur5e):

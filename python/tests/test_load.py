@@ -106,8 +106,8 @@ def test_chain_attributes(ur5e):
     assert panda.ik_class.startswith("free-joint/")
 
     xarm = kinc.load(robot_path("xarm6.yaml")).chain()
-    assert (xarm.ik_class, xarm.ik_method) == ("numeric", "numeric")
-    assert xarm.ik_reason
+    assert (xarm.ik_class, xarm.ik_method) == ("search/offset-wrist/reversed", "search")
+    assert xarm.ik_reason is None  # solved by the search, not numerically
 
     planar = kinc.load(robot_path("planar_2r.yaml")).chain()
     assert planar.ik_class == "planar-RR"

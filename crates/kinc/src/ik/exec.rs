@@ -9,8 +9,9 @@
 //! in the same spirit: every joint moves about its own `z`, constant transforms folded between
 //! them. [`Executor`] puts them together with [`kinc_runtime::__private::finish`], exactly as
 //! generated code does: the candidates are checked on the exact model (reusing the
-//! subproblems' sines and cosines), refined, brought within the limits and deduplicated; chains
-//! without a plan get [`kinc_runtime::__private::numeric`] with the same restart seeds as
+//! subproblems' sines and cosines), refined, brought within the limits and deduplicated; search
+//! classes run [`kinc_runtime::__private::search::offset_wrist`], and other chains without a
+//! plan get [`kinc_runtime::__private::numeric`] with the same restart seeds as
 //! [`super::Solver`]. It gives the same solutions as [`super::Solver`] (tested for every shipped
 //! robot), several times faster.
 //!
@@ -33,6 +34,7 @@ use super::plan::{Output, Plan, ScalarExpr, Step, VecExpr};
 use super::{Analysis, NUMERIC_SEEDS};
 use crate::chain::{Chain, MotionKind};
 use crate::geom::Frame;
+use kinc_runtime::__private::search::OffsetWrist;
 use kinc_runtime::__private::subproblem::{self, Root, Roots};
 use kinc_runtime::__private::{Candidates, ExactChain};
 use kinc_runtime::ik::{Solutions, Task};
@@ -48,6 +50,10 @@ pub const MAX_DOF: usize = 12;
 /// The most candidates a plan may produce for an [`Executor`] (the shipped classes produce at
 /// most 8).
 pub const MAX_CANDIDATES: usize = 16;
+
+/// The most candidates the search solver of an offset-wrist chain gives (the interpreter's
+/// and generated code's bound).
+const SEARCH_CANDIDATES: usize = 64;
 
 /// A 4×4 homogeneous matrix, row-major.
 pub type Matrix4 = [[f64; 4]; 4];
@@ -1329,6 +1335,8 @@ impl Program {
 pub struct Executor {
     chain: Arc<FlatChain>,
     program: Option<Program>,
+    /// The search solver's table, for search classes (which have no plan).
+    search: Option<OffsetWrist>,
     task: Task,
     lower: Vec<f64>,
     upper: Vec<f64>,
@@ -1365,13 +1373,15 @@ impl Executor {
             .map(|v| v.upper.unwrap_or(f64::INFINITY))
             .collect();
         let revolute: Vec<bool> = chain.variables.iter().map(|v| v.is_rotational()).collect();
-        let seeds = match program {
-            Some(_) => Vec::new(),
-            None => numeric_seeds(&lower, &upper, &revolute),
+        let search = analysis.search.filter(|_| program.is_none() && dof == 6);
+        let seeds = match (&program, &search) {
+            (None, None) => numeric_seeds(&lower, &upper, &revolute),
+            _ => Vec::new(),
         };
         Ok(Executor {
             chain: Arc::new(FlatChain::new(chain)),
             program,
+            search,
             task: analysis.task,
             lower,
             upper,
@@ -1445,6 +1455,11 @@ impl Executor {
                 self.closed_form(p, target, free, scratch, &limits, &mut solutions);
                 emit(&mut solutions, seed, &limits, out);
             }
+            None if self.search.is_some() => {
+                let mut solutions = Solutions::<N, SEARCH_CANDIDATES>::new();
+                self.searched(target, &limits, &mut solutions);
+                emit(&mut solutions, seed, &limits, out);
+            }
             None => {
                 let seeds: [[f64; N]; NUMERIC_SEEDS] = std::array::from_fn(|s| {
                     std::array::from_fn(|i| self.seeds.get(s * N + i).copied().unwrap_or(0.0))
@@ -1481,6 +1496,25 @@ impl Executor {
         CURRENT_CHAIN.set(Some(Arc::clone(&self.chain)));
         kinc_runtime::__private::finish(&raw, target, &model, solutions);
         CURRENT_CHAIN.set(None);
+    }
+
+    /// Runs the search solver (a 6-variable chain) and checks its candidates into `solutions`.
+    fn searched<const N: usize, const CAP: usize>(
+        &self,
+        target: &Matrix4,
+        limits: &Limits<N>,
+        solutions: &mut Solutions<N, CAP>,
+    ) {
+        let Some(table) = &self.search else { return };
+        let mut found = Candidates::<6, CAP>::new();
+        kinc_runtime::__private::search::offset_wrist(table, target, &mut found);
+        let array = |v: &[f64; 6]| -> [f64; N] { std::array::from_fn(|i| v[i]) };
+        let mut raw = Candidates::<N, CAP>::new();
+        for (q, sin, cos, singular) in found.iter() {
+            raw.push(array(q), array(sin), array(cos), singular);
+        }
+        let model = self.model(|q| self.chain.fk(q), limits);
+        kinc_runtime::__private::finish(&raw, target, &model, solutions);
     }
 
     fn limits<const N: usize>(&self) -> Limits<N> {
@@ -1816,15 +1850,14 @@ mod tests {
         for (file, chain) in shipped_chains() {
             let analysis = Analysis::of(&chain);
             let executor = Executor::new(&chain, &analysis).expect("shipped chains execute");
-            if analysis.search.is_some() {
-                // The executor has no search classes yet: it solves those chains numerically,
-                // which finds a subset of the search's solutions.
-                continue;
-            }
             let solver = Solver::new(&chain, &analysis);
             let mut scratch = Scratch::default();
             // The numeric solver runs 24 restarts of up to 100 steps: fewer poses.
-            let count = if analysis.plan.is_some() { 200 } else { 8 };
+            let count = if analysis.plan.is_some() || analysis.search.is_some() {
+                200
+            } else {
+                8
+            };
             let mut solved = 0;
             for case in poses(&chain, count, 23) {
                 let free = analysis.free.map(|f| case.q[f]);
