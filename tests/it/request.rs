@@ -115,6 +115,9 @@ fn a_seed_at_a_wrist_singularity_is_returned_itself() {
     for q in [
         [0.3, -1.2, 1.4, 0.3, 0.0, 0.5],
         [-2.0, -0.7, -1.9, -1.1, 0.0, 2.5],
+        // Here the representative q2 + q3 + q4 = 0 puts the elbow out of reach: another
+        // representative of the continuum must be found first.
+        [1.0, -2.0, 0.5, 2.9, 0.0, -2.9],
     ] {
         let pose = Ur5e::fk(&q);
         let solutions = IkRequest::new().seed(q).solve::<Ur5e, 16>(&pose);

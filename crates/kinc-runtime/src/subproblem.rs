@@ -111,14 +111,43 @@ impl core::ops::Neg for Root {
     }
 }
 
-/// Up to two solutions of a subproblem.
+/// Up to two solutions of a subproblem, or every angle (a degenerate subproblem 3 or 4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Roots {
     values: [Root; 2],
     len: u8,
     /// The solution is degenerate, a double root, or least-squares within tolerance.
     pub singular: bool,
+    /// Every angle solves the subproblem: [`Roots::iter`] gives [`REPRESENTATIVES`].
+    every_angle: bool,
 }
+
+/// The angles tried, in this order, for a subproblem that every angle solves: 0 first, then
+/// spread ever finer around the circle. The rest of the chain may be reachable for only some
+/// of them (a UR wrist at q5 = 0 leaves q2 + q3 + q4 free, and the elbow's reach depends on
+/// it), so a caller tries them until one reaches the end of the chain and keeps that one
+/// representative of the continuum of solutions.
+pub const REPRESENTATIVES: [f64; 16] = {
+    use core::f64::consts::{FRAC_PI_2, FRAC_PI_4, FRAC_PI_8, PI};
+    [
+        0.0,
+        PI,
+        FRAC_PI_2,
+        -FRAC_PI_2,
+        FRAC_PI_4,
+        -3.0 * FRAC_PI_4,
+        3.0 * FRAC_PI_4,
+        -FRAC_PI_4,
+        FRAC_PI_8,
+        -7.0 * FRAC_PI_8,
+        5.0 * FRAC_PI_8,
+        -3.0 * FRAC_PI_8,
+        3.0 * FRAC_PI_8,
+        -5.0 * FRAC_PI_8,
+        7.0 * FRAC_PI_8,
+        -FRAC_PI_8,
+    ]
+};
 
 impl Roots {
     /// No solution.
@@ -126,6 +155,15 @@ impl Roots {
         values: [Root::ZERO; 2],
         len: 0,
         singular: false,
+        every_angle: false,
+    };
+
+    /// Every angle (flagged singular); [`Roots::as_slice`] holds its first representative, 0.
+    pub const EVERY_ANGLE: Roots = Roots {
+        values: [Root::ZERO; 2],
+        len: 1,
+        singular: true,
+        every_angle: true,
     };
 
     /// One solution.
@@ -135,6 +173,7 @@ impl Roots {
             values: [value, Root::ZERO],
             len: 1,
             singular,
+            every_angle: false,
         }
     }
 
@@ -145,12 +184,51 @@ impl Roots {
             values: [a, b],
             len: 2,
             singular: false,
+            every_angle: false,
         }
     }
 
     /// The solutions.
     pub fn as_slice(&self) -> &[Root] {
         &self.values[..self.len as usize]
+    }
+
+    /// The solutions to try: those of [`Roots::as_slice`], or for every angle the
+    /// [`REPRESENTATIVES`] (the caller keeps the first that reaches the end of the chain).
+    ///
+    /// ```
+    /// use kinc_runtime::__private::subproblem::{Roots, Sp4Terms, sp4_terms};
+    /// // 0·cos θ + 0·sin θ = 0: every angle.
+    /// let roots = sp4_terms(Sp4Terms { a: 0.0, b: 0.0, rhs: 0.0, scale: 1.0 });
+    /// assert!(roots.every_angle() && roots.singular);
+    /// assert_eq!(roots.iter().count(), 16);
+    /// assert_eq!(Roots::NONE.iter().count(), 0);
+    /// ```
+    #[inline]
+    pub fn iter(&self) -> impl Iterator<Item = Root> + '_ {
+        let count = if self.every_angle {
+            REPRESENTATIVES.len()
+        } else {
+            self.len as usize
+        };
+        (0..count).map(move |i| {
+            if self.every_angle {
+                let (sin, cos) = crate::math::sin_cos(REPRESENTATIVES[i]);
+                Root {
+                    value: REPRESENTATIVES[i],
+                    sin,
+                    cos,
+                }
+            } else {
+                self.values[i]
+            }
+        })
+    }
+
+    /// Whether every angle solves the subproblem (see [`Roots::iter`]).
+    #[inline]
+    pub fn every_angle(&self) -> bool {
+        self.every_angle
     }
 
     /// Number of solutions.
@@ -379,7 +457,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
     let scale = scale.max(f64::MIN_POSITIVE);
     if r <= DEGENERATE * scale {
         return if rhs.abs() <= DEGENERATE * scale {
-            Roots::one(Root::ZERO, true)
+            Roots::EVERY_ANGLE
         } else {
             Roots::NONE
         };
@@ -413,6 +491,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
             values: [plus, minus],
             len: 2,
             singular: true,
+            every_angle: false,
         };
     }
     // 1 − cos² as (1 − |cos|)(1 + |cos|): no cancellation near a double root.
@@ -432,6 +511,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
         len: 2,
         // Near a double root or a degenerate (constant) equation.
         singular: sine <= NEAR_SINGULAR || r <= NEAR_SINGULAR * scale,
+        every_angle: false,
     }
 }
 
@@ -552,6 +632,7 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
             values: [Root::length(-b + root), Root::length(-b - root)],
             len: 2,
             singular: true,
+            every_angle: false,
         };
     }
     let root = crate::math::sqrt(disc);
@@ -559,6 +640,7 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
         values: [Root::length(-b + root), Root::length(-b - root)],
         len: 2,
         singular: disc <= NEAR_SINGULAR * NEAR_SINGULAR * scale,
+        every_angle: false,
     }
 }
 

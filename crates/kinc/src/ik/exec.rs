@@ -31,7 +31,7 @@
 //! ```
 
 use super::plan::{Output, Plan, ScalarExpr, Step, VecExpr};
-use super::{Analysis, NUMERIC_SEEDS};
+use super::{Analysis, NUMERIC_SEEDS, SEARCH_CANDIDATES};
 use crate::chain::{Chain, MotionKind};
 use crate::geom::Frame;
 use kinc_runtime::__private::search::OffsetWrist;
@@ -50,10 +50,6 @@ pub const MAX_DOF: usize = 12;
 /// The most candidates a plan may produce for an [`Executor`] (the shipped classes produce at
 /// most 8).
 pub const MAX_CANDIDATES: usize = 16;
-
-/// The most candidates the search solver of an offset-wrist chain gives (the interpreter's
-/// and generated code's bound).
-const SEARCH_CANDIDATES: usize = 64;
 
 /// A 4×4 homogeneous matrix, row-major.
 pub type Matrix4 = [[f64; 4]; 4];
@@ -1319,9 +1315,14 @@ impl Program {
             }
         };
         let (theta, roots) = roots;
-        for root in roots.as_slice() {
-            s.thetas[theta] = *root;
+        let before = out.len();
+        for root in roots.iter() {
+            s.thetas[theta] = root;
             self.execute(index + 1, s, singular || roots.singular, out);
+            // Every angle solves the step: one representative that reaches the tip.
+            if roots.every_angle() && out.len() > before {
+                break;
+            }
         }
     }
 }

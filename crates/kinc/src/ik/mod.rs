@@ -39,7 +39,7 @@ pub mod solver;
 
 pub use classes::{Class, Placement};
 pub use plan::Plan;
-pub use solver::{Interpreted, NUMERIC_SEEDS, Solution, Solver};
+pub use solver::{Interpreted, NUMERIC_SEEDS, SEARCH_CANDIDATES, Solution, Solver};
 
 use crate::chain::{Chain, MotionKind};
 use crate::tolerance;

@@ -53,9 +53,14 @@ impl Plan {
             return;
         };
         let mut branch = |env: &mut Env, roots: Roots, theta: usize| {
-            for root in roots.as_slice() {
-                env.thetas[theta] = *root;
+            let before = out.len();
+            for root in roots.iter() {
+                env.thetas[theta] = root;
                 self.execute(index + 1, env, singular || roots.singular, out);
+                // Every angle solves the step: one representative that reaches the tip.
+                if roots.every_angle() && out.len() > before {
+                    break;
+                }
             }
         };
         match step {

@@ -29,6 +29,11 @@ pub struct Solver<'a> {
 /// Restart seeds for the numeric solver.
 pub const NUMERIC_SEEDS: usize = 24;
 
+/// Candidates the search solver of an offset-wrist chain may return (a 6R has at most 16
+/// solutions; near-duplicates and spurious near-roots take the rest): the interpreter's,
+/// the executor's and generated code's bound.
+pub const SEARCH_CANDIDATES: usize = 32;
+
 impl<'a> Solver<'a> {
     /// A solver for `chain` with its `analysis`.
     pub fn new(chain: &'a Chain, analysis: &'a Analysis) -> Solver<'a> {
@@ -98,9 +103,9 @@ impl<'a> Solver<'a> {
         let mut out = Collect::<N>(Vec::new());
         match (&self.analysis.plan, &self.analysis.search) {
             (None, Some(table)) => {
-                let mut found = kinc_runtime::__private::Candidates::<6, 64>::new();
+                let mut found = kinc_runtime::__private::Candidates::<6, SEARCH_CANDIDATES>::new();
                 kinc_runtime::__private::search::offset_wrist(table, &target_matrix, &mut found);
-                let mut raw = kinc_runtime::__private::Candidates::<N, 64>::new();
+                let mut raw = kinc_runtime::__private::Candidates::<N, SEARCH_CANDIDATES>::new();
                 for (q, sin, cos, singular) in found.iter() {
                     raw.push(array(q), array(sin), array(cos), singular);
                 }

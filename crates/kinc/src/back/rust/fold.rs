@@ -49,7 +49,7 @@ impl Sym {
         Sym::Code(tokens, Precedence::Atom)
     }
 
-    fn constant(&self) -> Option<f64> {
+    pub(crate) fn constant(&self) -> Option<f64> {
         match self {
             Sym::Const(x) => Some(*x),
             _ => None,

@@ -67,8 +67,8 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
             };
             let candidates = quote! {
                 /// The closed form's candidates for `target`, from the ideal geometry, before the
-                /// checks, refinement and limits that `ik` applies.
-                pub fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
+                /// checks, refinement and limits that `ik` applies (runtime plumbing: private).
+                fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
                     #body
                 }
             };
@@ -76,14 +76,14 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         }
         None if analysis.search.is_some() => {
             let table = analysis.search.as_ref().map(search_table);
-            let raw = Literal::usize_unsuffixed(SEARCH_CAPACITY);
+            let raw = Literal::usize_unsuffixed(crate::ik::SEARCH_CANDIDATES);
             let candidates = quote! {
                 /// The search solver's constant table: the idealized geometry it solves.
-                pub const SEARCH: #rt::__private::search::OffsetWrist = #table;
+                const SEARCH: #rt::__private::search::OffsetWrist = #table;
 
                 /// The search's candidates for `target`, from the ideal geometry, before the
-                /// checks, refinement and limits that `ik` applies.
-                pub fn ik_candidates(target: &[[f64; 4]; 4], _free: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
+                /// checks, refinement and limits that `ik` applies (runtime plumbing: private).
+                fn ik_candidates(target: &[[f64; 4]; 4], _free: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
                     #rt::__private::search::offset_wrist(&Self::SEARCH, target, out);
                 }
             };
@@ -232,10 +232,6 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         trait_impl,
     }
 }
-
-/// Candidates the search solver may return (a 6R has at most 16 solutions; near-duplicates
-/// and spurious near-roots take the rest).
-const SEARCH_CAPACITY: usize = 32;
 
 /// The search solver's constant table as a Rust expression.
 fn search_table(table: &OffsetWrist) -> TokenStream {
@@ -668,9 +664,15 @@ impl Emitter<'_> {
         d: Sym,
         pre: &mut Vec<TokenStream>,
     ) -> TokenStream {
-        let kp = self.bind(fold::dot(k, p), pre);
-        let c_term = fold::mul(fold::dot(h, k), kp);
-        let a = fold::dot(h, &fold::reject(k, p.clone(), &mut |x| self.bind(x, pre)));
+        let hk = fold::dot(h, k);
+        // With h ⟂ k (often exactly, in the folded constants) k·p drops out: not bound.
+        let (a, c_term) = if hk.constant() == Some(0.0) {
+            (fold::dot(h, p), Sym::Const(0.0))
+        } else {
+            let kp = self.bind(fold::dot(k, p), pre);
+            let a = fold::dot(h, &fold::reject(k, p.clone(), &mut |x| self.bind(x, pre)));
+            (a, fold::mul(hk, kp))
+        };
         let b = fold::dot(h, &fold::cross(k, p));
         let scale = fold::add(
             fold::sqrt(fold::mul(fold::norm_squared(h), fold::norm_squared(p))),
@@ -866,11 +868,19 @@ fn branch(
     th: &Ident,
     rest: &TokenStream,
 ) -> TokenStream {
+    // Named after the angle: the loops nest, and each compares with its own count.
+    let before = format_ident!("{th}_before");
     quote! {
         #comment
         #(#pre)*
         let roots = #call;
-        for &#th in roots.as_slice() {
+        let #before = out.len();
+        for #th in roots.iter() {
+            // Every angle solves this step: one representative that reaches the tip. (Checked
+            // first, before `rest` shadows `roots` with the next step's.)
+            if roots.every_angle() && out.len() > #before {
+                break;
+            }
             let singular = singular || roots.singular;
             #rest
         }
