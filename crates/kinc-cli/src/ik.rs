@@ -1,17 +1,20 @@
-//! `kinc ik FILE [--chain BASE:TIP] --pose x,y,z,qx,qy,qz,qw [--tool POSE] [--base POSE]
-//! [--limit JOINT=LO:HI]... [--seed q...] [--free [JOINT=]VALUE|nearest|sweep:STEP] [--format json]`
+//! `kinc ik FILE [--chain BASE:TIP] (--pose x,y,z,qx,qy,qz,qw | --poses FILE.csv) [--tool POSE]
+//! [--base POSE] [--limit JOINT=LO:HI]... [--seed q...] [--free [JOINT=]VALUE|nearest|sweep:STEP]
+//! [--format json]`
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
 use crate::output::{self, FormatArg, Num, nums, text, text_nums};
 use crate::pose_task::{self, Components};
+use crate::poses;
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
+use kinc::ik::Analysis;
 use kinc_runtime::ik::{FreeJoint, IkRequest, Solutions};
-use nalgebra::{Quaternion, Translation3, UnitQuaternion};
 use serde::Serialize;
 use std::fmt;
+use std::path::PathBuf;
 
 /// Arguments of `kinc ik`.
 #[derive(Debug, clap::Args)]
@@ -23,12 +26,27 @@ pub struct Args {
     /// chain uses the position in its plane (x, y for a chain in the base x-y plane) and, from
     /// 3 joints, the rotation about the plane's normal; a warning says when the pose has
     /// components outside the task (z off the plane, a rotation that tilts the normal).
-    #[arg(long, allow_hyphen_values = true)]
-    pose: String,
-    /// The tool (TCP) frame in the tip frame, `x,y,z,qx,qy,qz,qw`: `--pose` is then the tool's.
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "poses")]
+    pose: Option<String>,
+    /// A file of poses, one `x,y,z,qx,qy,qz,qw` per line (blank lines, `#` comments and a
+    /// header line `x,y,z,qx,qy,qz,qw` are skipped): every solution of each, written as JSON
+    /// lines (one object per pose: its line, the solutions and their errors), with progress on
+    /// stderr for long files.
+    #[arg(long, conflicts_with = "pose")]
+    poses: Option<PathBuf>,
+    #[command(flatten)]
+    request: RequestArgs,
+    #[command(flatten)]
+    format: FormatArg,
+}
+
+/// What an IK call may ask beyond the pose (`kinc ik`, `kinc path`).
+#[derive(Debug, clap::Args)]
+pub struct RequestArgs {
+    /// The tool (TCP) frame in the tip frame, `x,y,z,qx,qy,qz,qw`: the poses are then the tool's.
     #[arg(long, allow_hyphen_values = true)]
     tool: Option<String>,
-    /// The chain's base frame in the world, `x,y,z,qx,qy,qz,qw`: `--pose` is then in the world.
+    /// The chain's base frame in the world, `x,y,z,qx,qy,qz,qw`: the poses are then in the world.
     #[arg(long, allow_hyphen_values = true)]
     base: Option<String>,
     /// Limits tighter than the robot's, as `JOINT=LO:HI` (repeatable).
@@ -43,8 +61,6 @@ pub struct Args {
     /// `JOINT=` may be left out for the chain's own free joint.
     #[arg(long, allow_hyphen_values = true)]
     free: Option<String>,
-    #[command(flatten)]
-    format: FormatArg,
 }
 
 /// Every IK solution of a pose.
@@ -81,27 +97,41 @@ struct SolutionReport {
     singular: bool,
 }
 
-/// Prints every IK solution of the pose.
+/// The solutions of one pose of `kinc ik --poses`, as one JSON line.
+#[derive(Debug, Serialize)]
+struct PoseLine {
+    /// The pose's line in the file.
+    line: usize,
+    solutions: Vec<SolutionReport>,
+    truncated: bool,
+}
+
+/// Prints every IK solution of the pose, or of each pose of the file.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let (_, chain) = a.chain.load()?;
-    let target = pose("--pose", &a.pose)?;
-    let (compiled, free) = compiled(chain, a.free.as_deref())?;
+    let (compiled, request) = Request::load(chain, &a.request)?;
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
-    let request = Request::parse(a, chain, free)?;
-    let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
     let solver = compiled.solver();
-    let (solutions, truncated) = match &request {
-        Request::Plain { free: value } => (
-            solver
-                .solve(&target, *value)
-                .into_iter()
-                .map(|s| (s.q, s.singular))
-                .collect(),
-            false,
-        ),
-        Request::Full(full) => full.solve(&solver, chain.dof(), &target)?,
-    };
-    let matrix = tip_target.to_matrix();
+    if let Some(path) = &a.poses {
+        let poses = poses::read(path)?;
+        let mut progress = poses::Progress::new(poses.len());
+        for (done, (line, target)) in poses.iter().enumerate() {
+            let (solutions, truncated) = request.solve(&solver, chain.dof(), target)?;
+            let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
+            let report = PoseLine {
+                line: *line,
+                solutions: reports(chain, analysis, &tip_target, &solutions),
+                truncated,
+            };
+            say!("{}", serde_json::to_string(&report).unwrap_or_default());
+            progress.update(done + 1);
+        }
+        progress.finish();
+        return Ok(());
+    }
+    let target = poses::parse("--pose", a.pose.as_deref().unwrap_or_default())?;
+    let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
+    let (solutions, truncated) = request.solve(&solver, chain.dof(), &target)?;
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
     let task_rows = &analysis.task.rows[..analysis.task.count];
     let report = IkReport {
@@ -121,27 +151,38 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         joints: names,
         method: analysis.method(),
         truncated,
-        solutions: solutions
-            .iter()
-            .map(|(q, singular)| {
-                let fk = kinc::eval::fk(chain, q).to_matrix();
-                let (position_error, rotation_error) = analysis.task.residual(&matrix, &fk);
-                SolutionReport {
-                    position_error,
-                    q: nums(q.iter().copied()),
-                    rotation_error,
-                    singular: *singular,
-                }
-            })
-            .collect(),
+        solutions: reports(chain, analysis, &tip_target, &solutions),
         task: Components::of(task_rows),
         warnings: pose_task::outside(task_rows, chain, &tip_target),
     };
     output::print(&report, a.format.format)
 }
 
-/// What `kinc ik` was asked beyond the pose.
-enum Request {
+/// Each solution with its errors against the tip target.
+fn reports(
+    chain: &Chain,
+    analysis: &Analysis,
+    tip_target: &Frame,
+    solutions: &[(Vec<f64>, bool)],
+) -> Vec<SolutionReport> {
+    let matrix = tip_target.to_matrix();
+    solutions
+        .iter()
+        .map(|(q, singular)| {
+            let fk = kinc::eval::fk(chain, q).to_matrix();
+            let (position_error, rotation_error) = analysis.task.residual(&matrix, &fk);
+            SolutionReport {
+                position_error,
+                q: nums(q.iter().copied()),
+                rotation_error,
+                singular: *singular,
+            }
+        })
+        .collect()
+}
+
+/// What `kinc ik` or `kinc path` was asked beyond the poses.
+pub enum Request {
     /// Nothing: the solver as generated code runs it, with the free joint at this value.
     Plain { free: Option<f64> },
     /// Tool, base, limits, seed or a free-joint policy.
@@ -149,7 +190,7 @@ enum Request {
 }
 
 /// A request of any number of joints, turned into a [`IkRequest`] once the number is known.
-struct FullRequest {
+pub struct FullRequest {
     tool: Option<nalgebra::Isometry3<f64>>,
     base: Option<nalgebra::Isometry3<f64>>,
     limits: Vec<(usize, f64, f64)>,
@@ -165,7 +206,28 @@ type Found = (Vec<(Vec<f64>, bool)>, bool);
 const MAX_SOLUTIONS: usize = 8192;
 
 impl Request {
-    fn parse(a: &Args, chain: &Chain, free: FreeSpec) -> Result<Request, Failure> {
+    /// The chain compiled (with the `--free` joint given when asked) and the request.
+    pub fn load(chain: Chain, a: &RequestArgs) -> Result<(CompiledChain, Request), Failure> {
+        let (compiled, free) = compiled(chain, a.free.as_deref())?;
+        let request = Request::parse(a, &compiled.chain, free)?;
+        Ok((compiled, request))
+    }
+
+    /// The request as a full one (a plain request holds the free joint at its value).
+    pub fn into_full(self) -> FullRequest {
+        match self {
+            Request::Plain { free } => FullRequest {
+                tool: None,
+                base: None,
+                limits: Vec::new(),
+                seed: None,
+                free: FreeJoint::Value(free.unwrap_or(0.0)),
+            },
+            Request::Full(full) => full,
+        }
+    }
+
+    fn parse(a: &RequestArgs, chain: &Chain, free: FreeSpec) -> Result<Request, Failure> {
         let plain = a.tool.is_none() && a.base.is_none() && a.limit.is_empty() && a.seed.is_none();
         let free = match free {
             FreeSpec::Value(v) if plain => return Ok(Request::Plain { free: v }),
@@ -174,7 +236,7 @@ impl Request {
         };
         let frame = |flag: &str, text: &Option<String>| -> Result<_, Failure> {
             text.as_deref()
-                .map(|t| pose(flag, t).map(|f| f.to_isometry()))
+                .map(|t| poses::parse(flag, t).map(|f| f.to_isometry()))
                 .transpose()
         };
         let limits = a
@@ -199,6 +261,26 @@ impl Request {
         }))
     }
 
+    /// The solutions for `target` (and whether more were found than kept).
+    fn solve(
+        &self,
+        solver: &kinc::ik::Solver<'_>,
+        dof: usize,
+        target: &Frame,
+    ) -> Result<Found, Failure> {
+        match self {
+            Request::Plain { free } => Ok((
+                solver
+                    .solve(target, *free)
+                    .into_iter()
+                    .map(|s| (s.q, s.singular))
+                    .collect(),
+                false,
+            )),
+            Request::Full(full) => full.solve(solver, dof, target),
+        }
+    }
+
     /// The tip pose that puts the tool at `pose`.
     fn tip_target(&self, pose: &nalgebra::Isometry3<f64>) -> nalgebra::Isometry3<f64> {
         match self {
@@ -213,8 +295,30 @@ impl Request {
     }
 }
 
+/// `receiver.method::<N>(args)` for a chain of `dof` joints (1 to 12), as `Ok`; a usage error
+/// naming `what` for other chains. Requests are solved on fixed-size arrays.
+macro_rules! with_dof {
+    ($dof:expr, $what:expr, $receiver:ident . $method:ident ( $($arg:expr),* )) => {
+        with_dof!(@ $dof, $what, $receiver, $method, ($($arg),*), 1 2 3 4 5 6 7 8 9 10 11 12)
+    };
+    (@ $dof:expr, $what:expr, $receiver:ident, $method:ident, $args:tt, $($n:literal)*) => {
+        match $dof {
+            $($n => Ok(with_dof!(@call $receiver, $method, $n, $args)),)*
+            dof => Err(Failure::Usage(format!(
+                "{} take chains of 1 to 12 joints; this one has {dof}",
+                $what
+            ))),
+        }
+    };
+    (@call $receiver:ident, $method:ident, $n:literal, ($($arg:expr),*)) => {
+        $receiver.$method::<$n>($($arg),*)
+    };
+}
+pub(crate) use with_dof;
+
 impl FullRequest {
-    fn request<const N: usize>(&self) -> IkRequest<N> {
+    /// The request for a chain of `N` joints.
+    pub fn request<const N: usize>(&self) -> IkRequest<N> {
         let mut request = IkRequest::new().free(self.free);
         request.tool = self.tool;
         request.base = self.base;
@@ -234,26 +338,37 @@ impl FullRequest {
         dof: usize,
         target: &Frame,
     ) -> Result<Found, Failure> {
-        macro_rules! dispatch {
-            ($($n:literal),*) => {
-                match dof {
-                    $($n => Ok(self.solve_n::<$n>(solver, target)),)*
-                    _ => Err(Failure::Usage(format!(
-                        "--tool, --base, --limit, --seed and free-joint policies take chains of 1 to 12 joints; this one has {dof}"
-                    ))),
-                }
-            };
-        }
-        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+        with_dof!(
+            dof,
+            "--tool, --base, --limit, --seed and free-joint policies",
+            self.solve_n(solver, target)
+        )
     }
 
     fn solve_n<const N: usize>(&self, solver: &kinc::ik::Solver<'_>, target: &Frame) -> Found {
         let Some(chain) = kinc::ik::Interpreted::<N>::new(solver) else {
             return (Vec::new(), false);
         };
-        let mut out = Box::new(Solutions::<N, MAX_SOLUTIONS>::new());
+        // Only a sweep gives more solutions than one free-joint value can.
+        if matches!(self.free, FreeJoint::Sweep(_)) {
+            self.solve_into(
+                &chain,
+                target,
+                &mut Box::new(Solutions::<N, MAX_SOLUTIONS>::new()),
+            )
+        } else {
+            self.solve_into(&chain, target, &mut Solutions::<N, 64>::new())
+        }
+    }
+
+    fn solve_into<const N: usize, const CAP: usize>(
+        &self,
+        chain: &kinc::ik::Interpreted<'_, '_, N>,
+        target: &Frame,
+        out: &mut Solutions<N, CAP>,
+    ) -> Found {
         self.request::<N>()
-            .solve_on(&chain, &target.to_isometry(), &mut out);
+            .solve_on(chain, &target.to_isometry(), out);
         let solutions = out.iter().map(|(q, s)| (q.to_vec(), s)).collect();
         (solutions, out.truncated())
     }
@@ -339,32 +454,6 @@ impl fmt::Display for IkReport {
         }
         Ok(())
     }
-}
-
-/// `x,y,z,qx,qy,qz,qw` as a frame.
-fn pose(flag: &str, text: &str) -> Result<Frame, Failure> {
-    let v = args::values(text).map_err(|e| Failure::Usage(format!("{flag}: {e}")))?;
-    let [x, y, z, qx, qy, qz, qw] = v[..] else {
-        return Err(Failure::Usage(format!(
-            "{flag} needs 7 values x,y,z,qx,qy,qz,qw; got {}",
-            v.len()
-        )));
-    };
-    let q = Quaternion::new(qw, qx, qy, qz);
-    if q.norm() < 1e-9 {
-        return Err(Failure::Usage(format!("{flag}: the quaternion is zero")));
-    }
-    if (q.norm() - 1.0).abs() > 1e-6 {
-        eprintln!(
-            "note: --pose: the quaternion has norm {:.6}; using it divided by its norm",
-            q.norm()
-        );
-    }
-    let iso = nalgebra::Isometry3::from_parts(
-        Translation3::new(x, y, z),
-        UnitQuaternion::from_quaternion(q),
-    );
-    Ok(Frame::from_isometry(&iso))
 }
 
 /// What `--free` asked: a value (or none: the free joint at its zero configuration value), or

@@ -37,7 +37,9 @@ mod ik;
 mod info;
 mod init;
 mod output;
+mod path;
 mod pose_task;
+mod poses;
 mod selfmotion;
 mod validate;
 mod vision;
@@ -78,6 +80,9 @@ enum Command {
     Fk(fk::Args),
     /// Every inverse kinematics solution of a pose (closed form where one exists).
     Ik(ik::Args),
+    /// Follow one IK branch through a file of poses; report branch changes, singularities,
+    /// limits and unreachable poses.
+    Path(path::Args),
     /// Expand a xacro file and print the URDF (no ROS needed).
     Expand {
         /// A xacro file.
@@ -112,6 +117,7 @@ fn main() -> ExitCode {
         Command::Check(a) => check::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Ik(a) => ik::run(&a),
+        Command::Path(a) => path::run(&a),
         Command::Schema(a) => init::schema(&a),
         Command::Init(a) => init::init(&a),
         Command::Analyze(a) => analyze::run(&a),

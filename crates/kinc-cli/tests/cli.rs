@@ -1235,3 +1235,158 @@ fn planar_ik_says_which_pose_components_it_uses() {
         "{help}"
     );
 }
+
+/// A UR5e pose file through the wrist singularity: q5 from 0.2 to -0.2 (exactly 0 at the 11th
+/// pose), with a header, a comment and a blank line; the configurations it came from.
+fn wrist_path_file(name: &str) -> (PathBuf, Vec<[f64; 6]>) {
+    let mut text = String::from("x,y,z,qx,qy,qz,qw\n# q5 from 0.2 to -0.2\n\n");
+    let mut configurations = Vec::new();
+    for i in 0..21 {
+        let q5 = if i == 10 { 0.0 } else { 0.2 - 0.02 * i as f64 };
+        let q = [0.3, -1.2, 1.4, 0.3, q5, 0.5];
+        let (pose, _) = fk("robots/ur5e.yaml", &q);
+        text.push_str(&pose_argument(&pose).0);
+        text.push('\n');
+        configurations.push(q);
+    }
+    let path = temp_path(name);
+    std::fs::write(&path, text).expect("write the pose file");
+    (path, configurations)
+}
+
+#[test]
+fn ik_poses_writes_one_json_line_per_pose() {
+    let (path, configurations) = wrist_path_file("wrist_path_ik.csv");
+    let out = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--poses",
+        path.to_str().expect("a UTF-8 temporary path"),
+    ])
+    .expect_code(0, "kinc ik --poses")
+    .stdout();
+    let lines: Vec<Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("a JSON line"))
+        .collect();
+    assert_eq!(lines.len(), configurations.len());
+    for (i, (line, q)) in lines.iter().zip(&configurations).enumerate() {
+        // Header, comment and blank line first: the poses are on lines 4 to 24.
+        assert_eq!(line["line"], i + 4);
+        let solutions = line["solutions"].as_array().expect("solutions");
+        assert!(!solutions.is_empty(), "pose {i}");
+        for s in solutions {
+            assert!(s["position_error"].as_f64().expect("an error") < 1e-9);
+        }
+        // Away from the singularity the source configuration is among the solutions.
+        if q[4] != 0.0 {
+            assert!(
+                solutions
+                    .iter()
+                    .any(|s| same_angles(&numbers(&s["q"]), q, 1e-7)),
+                "pose {i}"
+            );
+        }
+    }
+    // A bad line is named with its file and line.
+    let bad = temp_path("bad_poses.csv");
+    std::fs::write(&bad, "0,0,0.5,0,0,0,1\n0,0,0.5,0,0\n").expect("write");
+    let err = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--poses",
+        bad.to_str().expect("a UTF-8 temporary path"),
+    ])
+    .expect_code(2, "a short pose line")
+    .stderr;
+    assert!(
+        err.contains("bad_poses.csv:2") && err.contains("7 values"),
+        "{err}"
+    );
+    let empty = temp_path("no_poses.csv");
+    std::fs::write(&empty, "# nothing\n").expect("write");
+    kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--poses",
+        empty.to_str().expect("a UTF-8 temporary path"),
+    ])
+    .expect_code(2, "a file without poses");
+}
+
+#[test]
+fn path_follows_one_branch_and_reports_the_wrist_singularity() {
+    let (path, configurations) = wrist_path_file("wrist_path.csv");
+    let seed = list(&configurations[0]);
+    let report = kinc(&[
+        "path",
+        "robots/ur5e.yaml",
+        "--poses",
+        path.to_str().expect("a UTF-8 temporary path"),
+        "--seed",
+        &seed,
+        "--format",
+        "json",
+    ])
+    .json("kinc path");
+    assert_eq!(report["solved"], 21);
+    let steps = report["path"].as_array().expect("path");
+    assert_eq!(steps.len(), 21);
+    // The branch of the seed all the way: each pose's own configuration, and at the
+    // singularity the split of q4 + q6 the path came with.
+    for (step, q) in steps.iter().zip(&configurations) {
+        assert_eq!(step["reached"], true);
+        assert!(
+            same_angles(&numbers(&step["q"]), q, 1e-6),
+            "{step} vs {q:?}"
+        );
+    }
+    let events = report["events"].as_array().expect("events");
+    let singular: Vec<&Value> = events.iter().filter(|e| e["kind"] == "singular").collect();
+    assert_eq!(singular.len(), 1, "{events:?}");
+    assert_eq!(singular[0]["pose"], 10);
+    assert_eq!(singular[0]["line"], 14);
+    assert!(singular[0]["sigma_min"].as_f64().expect("sigma_min") < 1e-6);
+    assert!(
+        events.iter().all(|e| e["kind"] != "branch-change"),
+        "{events:?}"
+    );
+    // An unreachable pose in the middle is reported and the joints stay.
+    let far = temp_path("far_path.csv");
+    let text = std::fs::read_to_string(&path).expect("read");
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines.insert(8, "5,5,5,0,0,0,1");
+    std::fs::write(&far, lines.join("\n")).expect("write");
+    let report = kinc(&[
+        "path",
+        "robots/ur5e.yaml",
+        "--poses",
+        far.to_str().expect("a UTF-8 temporary path"),
+        "--seed",
+        &seed,
+        "--format",
+        "json",
+    ])
+    .json("kinc path with a far pose");
+    assert_eq!(report["solved"], 21);
+    let unreachable: Vec<&Value> = report["events"]
+        .as_array()
+        .expect("events")
+        .iter()
+        .filter(|e| e["kind"] == "unreachable")
+        .collect();
+    assert_eq!(unreachable.len(), 1);
+    assert_eq!(unreachable[0]["line"], 9);
+    let text = kinc(&[
+        "path",
+        "robots/ur5e.yaml",
+        "--poses",
+        far.to_str().expect("a UTF-8 temporary path"),
+        "--seed",
+        &seed,
+    ])
+    .expect_code(0, "kinc path text")
+    .stdout();
+    assert!(text.contains("solved  21 of 22 poses"), "{text}");
+    assert!(text.contains("unreachable"), "{text}");
+}

@@ -1,0 +1,122 @@
+//! Pose files for `kinc ik --poses` and `kinc path --poses`: one pose per line,
+//! `x,y,z,qx,qy,qz,qw` (metres, unit quaternion), with blank lines and `#` comments skipped
+//! and an optional header line; and the progress line long inputs show on a terminal.
+
+use crate::Failure;
+use kinc::geom::Frame;
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use std::io::{IsTerminal, Write};
+use std::path::Path;
+
+/// The most bytes a pose file may have (about a million poses).
+const MAX_POSE_FILE_BYTES: u64 = 256 << 20;
+
+/// `x,y,z,qx,qy,qz,qw` as a pose; `what` names the value in errors (`--pose`, `poses.csv:3`).
+pub fn parse(what: &str, text: &str) -> Result<Frame, Failure> {
+    let v = crate::args::values(text).map_err(|e| Failure::Usage(format!("{what}: {e}")))?;
+    let [x, y, z, qx, qy, qz, qw] = v[..] else {
+        return Err(Failure::Usage(format!(
+            "{what} needs 7 values x,y,z,qx,qy,qz,qw; got {}",
+            v.len()
+        )));
+    };
+    if v.iter().any(|x| !x.is_finite()) {
+        return Err(Failure::Usage(format!(
+            "{what}: every value must be finite"
+        )));
+    }
+    let q = Quaternion::new(qw, qx, qy, qz);
+    if q.norm() < 1e-9 {
+        return Err(Failure::Usage(format!("{what}: the quaternion is zero")));
+    }
+    if (q.norm() - 1.0).abs() > 1e-6 {
+        eprintln!(
+            "note: {what}: the quaternion has norm {:.6}; using it divided by its norm",
+            q.norm()
+        );
+    }
+    let iso = Isometry3::from_parts(
+        Translation3::new(x, y, z),
+        UnitQuaternion::from_quaternion(q),
+    );
+    Ok(Frame::from_isometry(&iso))
+}
+
+/// The poses of a pose file, each with its line number; an error names the file and line.
+///
+/// A first line `x,y,z,qx,qy,qz,qw` is a header and skipped.
+pub fn read(path: &Path) -> Result<Vec<(usize, Frame)>, Failure> {
+    let shown = crate::args::shown_path(path);
+    let bytes = kinc::front::read_limited(path, MAX_POSE_FILE_BYTES)
+        .map_err(|d| Failure::Io(kinc::escape::lines(&d.message).into_owned()))?;
+    let text = String::from_utf8(bytes)
+        .map_err(|e| Failure::Usage(format!("{shown}: not UTF-8 text ({e})")))?;
+    let mut poses = Vec::new();
+    let mut first = true;
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        if std::mem::take(&mut first) && is_header(line) {
+            continue;
+        }
+        let what = format!("{shown}:{}", i + 1);
+        poses.push((i + 1, parse(&what, line)?));
+    }
+    if poses.is_empty() {
+        return Err(Failure::Usage(format!(
+            "{shown}: no poses (one `x,y,z,qx,qy,qz,qw` per line)"
+        )));
+    }
+    Ok(poses)
+}
+
+/// Whether `line` is the header `x,y,z,qx,qy,qz,qw` (any case and spacing).
+fn is_header(line: &str) -> bool {
+    let names: String = line.chars().filter(|c| !c.is_whitespace()).collect();
+    names.eq_ignore_ascii_case("x,y,z,qx,qy,qz,qw")
+}
+
+/// A `done/total` line on stderr, redrawn in place, for inputs long enough to wait for, and
+/// only when stderr is a terminal (never in pipes or logs).
+pub struct Progress {
+    total: usize,
+    shown: Option<usize>,
+    active: bool,
+}
+
+/// Inputs shorter than this show no progress.
+const PROGRESS_FROM: usize = 10_000;
+
+impl Progress {
+    /// Progress over `total` items.
+    pub fn new(total: usize) -> Progress {
+        Progress {
+            total,
+            shown: None,
+            active: total >= PROGRESS_FROM && std::io::stderr().is_terminal(),
+        }
+    }
+
+    /// `done` items are finished (redrawn at every whole percent).
+    pub fn update(&mut self, done: usize) {
+        if !self.active {
+            return;
+        }
+        let percent = done * 100 / self.total.max(1);
+        if self.shown != Some(percent) {
+            self.shown = Some(percent);
+            let mut err = std::io::stderr();
+            let _ = write!(err, "\r{done}/{} poses ({percent}%)", self.total);
+            let _ = err.flush();
+        }
+    }
+
+    /// Clears the progress line.
+    pub fn finish(&mut self) {
+        if self.active && self.shown.is_some() {
+            let _ = write!(std::io::stderr(), "\r\x1b[K");
+        }
+    }
+}
