@@ -1,6 +1,7 @@
 //! End-to-end tests of the README's commands that `cli.rs` does not reach: `kinc project`,
 //! `kinc triangulate`, `kinc schema`, `generate --chain/--name`, `analyze --force` and
-//! `--encoder-bits`, `ellipsoids` with several `--q`, and `check` on several robots. Every
+//! `--encoder-bits`, `ellipsoids` with several `--q`, `check` on several robots, and the shipped
+//! pose file through `ik --poses` and `path`. Every
 //! number is compared with a formula written out here (the seed chapter's equations).
 
 use serde_json::Value;
@@ -302,5 +303,43 @@ fn check_passes_on_robots_of_every_kind() {
             assert!(number(&chain["fk_error"]) <= 1e-12, "{file}: {chain}");
             assert!(number(&chain["ik_worst_error"]) <= 1e-10, "{file}: {chain}");
         }
+    }
+}
+
+#[test]
+fn the_shipped_pose_file_solves_and_its_path_crosses_one_singularity() {
+    let file = "examples/poses/ur5e_wrist.csv";
+    let (code, stdout, stderr) = kinc(&["ik", "robots/ur5e.yaml", "--poses", file]);
+    assert_eq!(code, Some(0), "{stderr}");
+    let lines: Vec<Value> = stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("a JSON line"))
+        .collect();
+    assert_eq!(lines.len(), 21);
+    assert!(
+        lines
+            .iter()
+            .all(|l| !l["solutions"].as_array().expect("solutions").is_empty())
+    );
+    let report = json(&[
+        "path",
+        "robots/ur5e.yaml",
+        "--poses",
+        file,
+        "--seed",
+        "0.3,-1.2,1.4,0.3,0.2,0.5",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(report["solved"], 21);
+    let events = report["events"].as_array().expect("events");
+    assert_eq!(events.len(), 1, "{events:?}");
+    assert_eq!(events[0]["kind"], "singular");
+    assert_eq!(events[0]["line"], 14);
+    // The seed's branch, q5 falling by 0.02 a pose.
+    for (i, step) in report["path"].as_array().expect("path").iter().enumerate() {
+        let q = numbers(&step["q"]);
+        let q5 = if i == 10 { 0.0 } else { 0.2 - 0.02 * i as f64 };
+        assert!((q[4] - q5).abs() < 1e-9, "pose {i}: {q:?}");
     }
 }
