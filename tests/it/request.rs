@@ -1,6 +1,6 @@
 //! IK as callers ask for it at run time ([`IkRequest`]): tool and base frames against FK
-//! composition, limits tighter than the robot's, seeds at singularities, free-joint policies,
-//! batches, paths through singularities, and velocity IK against finite differences.
+//! composition, limits tighter than the robot's, seeds at singularities, free-joint policies
+//! and intervals, batches, paths through singularities, and velocity IK against finite differences.
 
 use kinc_runtime::ik::{FreeJoint, IkRequest, PathEvent, PathOptions, Solutions};
 use kinc_runtime::{InverseKinematics, Kinematics};
@@ -209,6 +209,85 @@ fn free_joint_nearest_and_sweep() {
             .free(FreeJoint::Sweep(f64::NAN))
             .solve::<Iiwa7, 16>(&pose)
             .is_empty()
+    );
+}
+
+/// Whether `pose` at free value `value` is at the edge of what the arm can do: some joint of
+/// some solution within 1e-6 of a limit, or the reach of the other six joints ending there (a
+/// solution flagged singular, or two solutions about to meet in a double root: within 1e-3,
+/// about the square root of the 1e-9 the end is found to).
+fn at_an_edge(pose: &Isometry3<f64>, value: f64) -> bool {
+    let solutions = IkRequest::new()
+        .free(FreeJoint::Value(value))
+        .solve::<Iiwa7, 16>(pose);
+    let at_limit = |s: &[f64; 7]| {
+        (0..7).any(|j| s[j] - Iiwa7::LOWER[j] < 1e-6 || Iiwa7::UPPER[j] - s[j] < 1e-6)
+    };
+    let all = solutions.as_slice();
+    solutions
+        .iter()
+        .any(|(s, singular)| singular || at_limit(s))
+        || all
+            .iter()
+            .enumerate()
+            .any(|(i, a)| all[i + 1..].iter().any(|b| max_difference(a, b) < 1e-3))
+}
+
+#[test]
+fn free_joint_intervals_hold_the_source_and_end_at_limits_or_the_reach() {
+    let mut rng = rng(47);
+    let free = Iiwa7::FREE_JOINT.expect("iiwa7 has a free joint");
+    let solvable = |pose: &Isometry3<f64>, value: f64| {
+        !IkRequest::new()
+            .free(FreeJoint::Value(value))
+            .solve::<Iiwa7, 16>(pose)
+            .is_empty()
+    };
+    let mut inner_ends = 0;
+    for _ in 0..20 {
+        let q = random_q::<7, Iiwa7>(&mut rng);
+        let pose = Iiwa7::fk(&q);
+        let mut intervals = [(0.0, 0.0); 16];
+        let count = IkRequest::new().free_intervals::<Iiwa7>(&pose, &mut intervals);
+        let intervals = &intervals[..count];
+        // The source's value of the free joint is in an interval.
+        assert!(
+            intervals
+                .iter()
+                .any(|&(lo, hi)| lo - 1e-9 <= q[free] && q[free] <= hi + 1e-9),
+            "{q:?}: {intervals:?}"
+        );
+        for &(lo, hi) in intervals {
+            assert!(lo <= hi);
+            for (end, outward) in [(lo, -1.0), (hi, 1.0)] {
+                if end <= Iiwa7::LOWER[free] || end >= Iiwa7::UPPER[free] {
+                    continue; // the joint's own limit
+                }
+                inner_ends += 1;
+                // Solvable at the end, not just outside, and tight: a joint at its limit or the
+                // reach's end.
+                assert!(solvable(&pose, end), "{q:?} at {end}");
+                assert!(!solvable(&pose, end + outward * 1e-6), "{q:?} past {end}");
+                assert!(at_an_edge(&pose, end), "{q:?} at {end}");
+            }
+        }
+    }
+    assert!(
+        inner_ends > 5,
+        "only {inner_ends} interval ends inside the range"
+    );
+    // No free joint, no intervals; an unreachable pose, none.
+    let mut intervals = [(0.0, 0.0); 4];
+    let far = Isometry3::translation(5.0, 0.0, 0.0);
+    assert_eq!(
+        IkRequest::new().free_intervals::<Iiwa7>(&far, &mut intervals),
+        0
+    );
+    let ur = Ur5e::fk(&[0.1, -1.0, 1.0, 0.2, 0.3, 0.4]);
+    let mut ur_intervals = [(0.0, 0.0); 4];
+    assert_eq!(
+        IkRequest::new().free_intervals::<Ur5e>(&ur, &mut ur_intervals),
+        0
     );
 }
 

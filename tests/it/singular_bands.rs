@@ -25,11 +25,16 @@ const ANGLE_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6];
 const OFFSET_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-3];
 /// Random configurations per band value and sign.
 const POSES: usize = 30;
-/// Poses (interpreter and generated counted apart) still lost in the known gaps named in the
-/// test; was 1385 (135 empty, 1250 missed) before subproblems resolved near-degenerate cases.
-const KNOWN_LOST: usize = 75;
+/// Poses (interpreter and generated counted apart) still lost in the known gap named in the
+/// test; was 1385 (135 empty, 1250 missed) before subproblems resolved near-degenerate cases,
+/// and 75 before a subproblem that every angle solves tried more than one representative.
+const KNOWN_LOST: usize = 65;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
+/// Wrist-singular UR poses (of 2400) whose exact seed is not returned first, and calibrated
+/// UR5e poses (of 300) lost: the known gaps named in `ur_wrists_at_q5_zero_lose_no_pose`.
+const KNOWN_SEED_MISSED: usize = 713;
+const KNOWN_CALIBRATED_LOST: usize = 20;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 
@@ -397,9 +402,91 @@ fn singular_and_near_singular_poses_lose_no_solution() {
         t.inexact == 0 && t.duplicates == 0 && t.unflagged <= KNOWN_UNFLAGGED,
         "inexact, duplicated or unflagged solutions"
     );
-    // Known gaps (issue 10, item 4), measured, not yet resolved: the Gen3's shoulder band (the
+    // Known gap (issue 10, item 4), measured, not yet resolved: the Gen3's shoulder band (the
     // probe reaches it with joint 2 near 0, which aligns axis 1 with the caller-given joint 3,
-    // so the remaining 6R is itself near-singular in its subproblem 2) and a few UR poses at or
-    // 1e-12 rad from the wrist singularity. Everything else loses nothing.
+    // so the remaining 6R is itself near-singular in its subproblem 2). Everything else,
+    // UR wrists at q5 = 0 included, loses nothing.
     assert!(t.lost() <= KNOWN_LOST, "{}", probe.failures.join("\n"));
+}
+
+/// Checks `K` (a UR-type arm) at 300 random configurations with the wrist exactly singular
+/// (q5 = 0, where joints 4 and 6 align and only q2 + q3 + q4 + q6 is determined): the pose has
+/// exact solutions, one flagged singular, and with the source as the seed the source comes
+/// back first. Returns how many poses had no solution, and at how many the seed did not come
+/// back.
+fn wrist_singular_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usize) {
+    let mut random = rng(seed);
+    let (mut lost, mut seed_missed) = (0, 0);
+    for _ in 0..300 {
+        let mut q: [f64; 6] = std::array::from_fn(|j| {
+            let (lo, hi) = (K::LOWER[j].max(-6.2), K::UPPER[j].min(6.2));
+            lo + (hi - lo) * rand::RngExt::random::<f64>(&mut random)
+        });
+        q[4] = 0.0;
+        let pose = K::fk(&q);
+        let solutions = K::ik_with(&pose, 0.0);
+        if solutions.as_ref().is_empty() {
+            lost += 1;
+            continue;
+        }
+        for s in solutions.as_ref() {
+            let fk = K::fk(s);
+            let error = (fk.translation.vector - pose.translation.vector).norm()
+                + fk.rotation.angle_to(&pose.rotation);
+            assert!(
+                error < FK_TOLERANCE,
+                "{}: {s:?} for {q:?}",
+                std::any::type_name::<K>()
+            );
+        }
+        let seeded = kinc_runtime::ik::IkRequest::new()
+            .seed(q)
+            .solve::<K, 16>(&pose);
+        let first = seeded.as_slice()[0];
+        let apart = first
+            .iter()
+            .zip(&q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if apart > 1e-7 {
+            seed_missed += 1;
+            if seed_missed <= 2 {
+                println!("{}: seed {q:?} gave {first:?}", std::any::type_name::<K>());
+            }
+        }
+    }
+    (lost, seed_missed)
+}
+
+#[test]
+fn ur_wrists_at_q5_zero_lose_no_pose() {
+    use kinc_tests::robots::{
+        ur3::Ur3, ur3e::Ur3e, ur5::Ur5, ur5e::Ur5e, ur5e_calibrated::Ur5eCalibrated, ur10::Ur10,
+        ur10e::Ur10e, ur16e::Ur16e,
+    };
+    // Before the representatives: 114 of 3000 UR5e poses at q5 = 0 or 1e-12 had none.
+    let lost = [
+        wrist_singular_poses_lost::<Ur3>(1),
+        wrist_singular_poses_lost::<Ur3e>(2),
+        wrist_singular_poses_lost::<Ur5>(3),
+        wrist_singular_poses_lost::<Ur5e>(4),
+        wrist_singular_poses_lost::<Ur10>(5),
+        wrist_singular_poses_lost::<Ur10e>(6),
+        wrist_singular_poses_lost::<Ur16e>(7),
+        wrist_singular_poses_lost::<Ur5eCalibrated>(8),
+    ];
+    println!("(lost, seed missed) per arm: {lost:?}");
+    // The ideal arms lose no pose (the calibrated one is the known gap below).
+    assert!(
+        lost[..7].iter().all(|&(empty, _)| empty == 0),
+        "poses without a solution: {lost:?}"
+    );
+    // Known gaps, measured: the calibrated UR5e, for which q5 = 0 is only nearly singular on
+    // the real geometry, loses some of these poses (refinement from the ideal model's
+    // representative does not converge); and the seed's split is reached by sliding along
+    // the self-motion from the representative, which can stop at a nearer point of the
+    // self-motion loop that is not the seed (about one pose in five).
+    assert!(lost[7].0 <= KNOWN_CALIBRATED_LOST, "{lost:?}");
+    let missed: usize = lost.iter().map(|&(_, missed)| missed).sum();
+    assert!(missed <= KNOWN_SEED_MISSED, "{missed} seeds not returned");
 }

@@ -16,6 +16,27 @@ use serde::Serialize;
 use std::fmt;
 use std::path::PathBuf;
 
+/// `receiver.method::<N>(args)` for a chain of `dof` joints (1 to 12), as `Ok`; a usage error
+/// naming `what` for other chains. Requests are solved on fixed-size arrays.
+macro_rules! with_dof {
+    ($dof:expr, $what:expr, $receiver:ident . $method:ident ( $($arg:expr),* )) => {
+        with_dof!(@ $dof, $what, $receiver, $method, ($($arg),*), 1 2 3 4 5 6 7 8 9 10 11 12)
+    };
+    (@ $dof:expr, $what:expr, $receiver:ident, $method:ident, $args:tt, $($n:literal)*) => {
+        match $dof {
+            $($n => Ok(with_dof!(@call $receiver, $method, $n, $args)),)*
+            dof => Err(Failure::Usage(format!(
+                "{} take chains of 1 to 12 joints; this one has {dof}",
+                $what
+            ))),
+        }
+    };
+    (@call $receiver:ident, $method:ident, $n:literal, ($($arg:expr),*)) => {
+        $receiver.$method::<$n>($($arg),*)
+    };
+}
+pub(crate) use with_dof;
+
 /// Arguments of `kinc ik`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -36,6 +57,11 @@ pub struct Args {
     poses: Option<PathBuf>,
     #[command(flatten)]
     request: RequestArgs,
+    /// For a chain with a free joint (7-DOF arms): the intervals of its values at which the
+    /// pose has solutions under the limits (`free_intervals` in JSON), sampled at 721 values
+    /// across its range and refined to 1e-9.
+    #[arg(long, conflicts_with = "poses")]
+    free_intervals: bool,
     #[command(flatten)]
     format: FormatArg,
 }
@@ -71,6 +97,9 @@ struct IkReport {
     #[serde(skip)]
     dof: usize,
     free: Option<Free>,
+    /// The free joint's values (7-DOF arms) at which the pose has solutions under the limits.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    free_intervals: Option<Vec<[Num; 2]>>,
     joints: Vec<String>,
     method: &'static str,
     solutions: Vec<SolutionReport>,
@@ -111,6 +140,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let (_, chain) = a.chain.load()?;
     let (compiled, request) = Request::load(chain, &a.request)?;
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
+    if a.free_intervals && analysis.free.is_none() {
+        return Err(Failure::Usage(format!(
+            "--free-intervals: chain {} has no free joint",
+            chain.label()
+        )));
+    }
     let solver = compiled.solver();
     if let Some(path) = &a.poses {
         let poses = poses::read(path)?;
@@ -134,6 +169,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let (solutions, truncated) = request.solve(&solver, chain.dof(), &target)?;
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
     let task_rows = &analysis.task.rows[..analysis.task.count];
+    let full = request.to_full();
     let report = IkReport {
         chain: chain.label(),
         class: analysis.class_id(),
@@ -148,6 +184,19 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 },
             },
         }),
+        free_intervals: match analysis.free {
+            Some(_) if a.free_intervals => Some(
+                with_dof!(
+                    chain.dof(),
+                    "free-joint intervals",
+                    full.free_intervals(&solver, &target)
+                )?
+                .into_iter()
+                .map(|(lo, hi)| [Num(lo), Num(hi)])
+                .collect(),
+            ),
+            _ => None,
+        },
         joints: names,
         method: analysis.method(),
         truncated,
@@ -190,6 +239,7 @@ pub enum Request {
 }
 
 /// A request of any number of joints, turned into a [`IkRequest`] once the number is known.
+#[derive(Clone)]
 pub struct FullRequest {
     tool: Option<nalgebra::Isometry3<f64>>,
     base: Option<nalgebra::Isometry3<f64>>,
@@ -214,7 +264,7 @@ impl Request {
     }
 
     /// The request as a full one (a plain request holds the free joint at its value).
-    pub fn into_full(self) -> FullRequest {
+    pub fn to_full(&self) -> FullRequest {
         match self {
             Request::Plain { free } => FullRequest {
                 tool: None,
@@ -223,7 +273,7 @@ impl Request {
                 seed: None,
                 free: FreeJoint::Value(free.unwrap_or(0.0)),
             },
-            Request::Full(full) => full,
+            Request::Full(full) => full.clone(),
         }
     }
 
@@ -295,27 +345,6 @@ impl Request {
     }
 }
 
-/// `receiver.method::<N>(args)` for a chain of `dof` joints (1 to 12), as `Ok`; a usage error
-/// naming `what` for other chains. Requests are solved on fixed-size arrays.
-macro_rules! with_dof {
-    ($dof:expr, $what:expr, $receiver:ident . $method:ident ( $($arg:expr),* )) => {
-        with_dof!(@ $dof, $what, $receiver, $method, ($($arg),*), 1 2 3 4 5 6 7 8 9 10 11 12)
-    };
-    (@ $dof:expr, $what:expr, $receiver:ident, $method:ident, $args:tt, $($n:literal)*) => {
-        match $dof {
-            $($n => Ok(with_dof!(@call $receiver, $method, $n, $args)),)*
-            dof => Err(Failure::Usage(format!(
-                "{} take chains of 1 to 12 joints; this one has {dof}",
-                $what
-            ))),
-        }
-    };
-    (@call $receiver:ident, $method:ident, $n:literal, ($($arg:expr),*)) => {
-        $receiver.$method::<$n>($($arg),*)
-    };
-}
-pub(crate) use with_dof;
-
 impl FullRequest {
     /// The request for a chain of `N` joints.
     pub fn request<const N: usize>(&self) -> IkRequest<N> {
@@ -359,6 +388,22 @@ impl FullRequest {
         } else {
             self.solve_into(&chain, target, &mut Solutions::<N, 64>::new())
         }
+    }
+
+    /// The free joint's intervals of solvable values (see [`IkRequest::free_intervals_on`]).
+    fn free_intervals<const N: usize>(
+        &self,
+        solver: &kinc::ik::Solver<'_>,
+        target: &Frame,
+    ) -> Vec<(f64, f64)> {
+        let Some(chain) = kinc::ik::Interpreted::<N>::new(solver) else {
+            return Vec::new();
+        };
+        let mut intervals = [(0.0, 0.0); 64];
+        let count =
+            self.request::<N>()
+                .free_intervals_on(&chain, &target.to_isometry(), &mut intervals);
+        intervals[..count].to_vec()
     }
 
     fn solve_into<const N: usize, const CAP: usize>(
@@ -428,6 +473,20 @@ impl fmt::Display for IkReport {
         }) = &self.free
         {
             writeln!(f, "free    {joint} = {}", text(*value))?;
+        }
+        if let (Some(Free { joint, .. }), Some(intervals)) = (&self.free, &self.free_intervals) {
+            let shown: Vec<String> = intervals
+                .iter()
+                .map(|[lo, hi]| format!("[{}, {}]", text(lo.0), text(hi.0)))
+                .collect();
+            match shown.is_empty() {
+                true => writeln!(f, "        {joint}: no value reaches the pose")?,
+                false => writeln!(
+                    f,
+                    "        {joint} reaches the pose in {}",
+                    shown.join(", ")
+                )?,
+            }
         }
         if self.truncated {
             writeln!(

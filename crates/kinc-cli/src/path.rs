@@ -99,7 +99,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         singular_below: a.singular_below,
         ..PathOptions::default()
     };
-    let full = request.into_full();
+    let full = request.to_full();
     let solver = compiled.solver();
     let (joints, events) = with_dof!(
         chain.dof(),

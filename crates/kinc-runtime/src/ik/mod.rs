@@ -38,6 +38,8 @@ mod tests;
 
 pub use limits::{Variants, nearest_variant};
 pub use path::{PathEvent, PathOptions};
-pub use request::{FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP};
+pub use request::{
+    FREE_SAMPLES, FREE_TOLERANCE, FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP,
+};
 pub use solutions::{Sink, SolutionSet, Solutions};
 pub use task::Task;

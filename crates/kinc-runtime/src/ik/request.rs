@@ -35,6 +35,16 @@ use nalgebra::{Isometry3, SMatrix};
 /// The most free-joint values one sweep solves for.
 pub const MAX_SWEEP: usize = 100_000;
 
+/// Linearised steps along the self-motion a singular solution takes towards the seed (a UR
+/// wrist at q5 = 0 may have to turn q2 + q3 + q4 by up to π).
+const SLIDE_STEPS: usize = 64;
+
+/// Values of the free joint [`IkRequest::free_intervals`] samples across its range.
+pub const FREE_SAMPLES: usize = 721;
+
+/// How precisely [`IkRequest::free_intervals`] finds an interval's ends (rad, or m).
+pub const FREE_TOLERANCE: f64 = 1e-9;
+
 /// A chain that requests are solved on: generated code (through [`Generated`]) or kinc's
 /// interpreter, which implements it too so that the command line answers requests alike.
 pub trait IkChain<const N: usize> {
@@ -219,6 +229,102 @@ impl<const N: usize> IkRequest<N> {
         out
     }
 
+    /// The intervals of the free joint's values (within its limits) at which the tool pose
+    /// `pose` has solutions under the request's limits, on the generated chain `R` (see
+    /// [`IkRequest::free_intervals_on`]).
+    pub fn free_intervals<R: InverseKinematics<N>>(
+        &self,
+        pose: &Isometry3<f64>,
+        out: &mut [(f64, f64)],
+    ) -> usize {
+        self.free_intervals_on(&Generated::<R>::new(), pose, out)
+    }
+
+    /// The intervals of the free joint's values at which `pose` has solutions under the
+    /// request's limits, lowest first, into `out`; returns how many (0 for a chain without a
+    /// free joint, or an unreachable pose). The joint's range (its limits, within ±π for a
+    /// revolute joint) is sampled at [`FREE_SAMPLES`] values and each change between solvable
+    /// and not is bisected to [`FREE_TOLERANCE`]: an interval narrower than a sample step can
+    /// be missed. The request's own free-joint policy is not used.
+    ///
+    /// ```
+    /// # use kinc_runtime::{InverseKinematics, ik::IkRequest};
+    /// # use nalgebra::Isometry3;
+    /// fn widest<R: InverseKinematics<7>>(pose: &Isometry3<f64>) -> Option<(f64, f64)> {
+    ///     let mut intervals = [(0.0, 0.0); 8];
+    ///     let count = IkRequest::new().free_intervals::<R>(pose, &mut intervals);
+    ///     intervals[..count].iter().copied().max_by(|a, b| (a.1 - a.0).total_cmp(&(b.1 - b.0)))
+    /// }
+    /// ```
+    pub fn free_intervals_on(
+        &self,
+        chain: &impl IkChain<N>,
+        pose: &Isometry3<f64>,
+        out: &mut [(f64, f64)],
+    ) -> usize {
+        let Some(free) = chain.free_joint() else {
+            return 0;
+        };
+        let (lower, upper) = self.limits(chain);
+        let (from, to) = free_range(lower[free], upper[free], chain.revolute()[free]);
+        if from.partial_cmp(&to).is_none_or(|o| o.is_gt()) || !(to - from).is_finite() {
+            return 0;
+        }
+        let request = IkRequest {
+            seed: None,
+            ..*self
+        };
+        let solvable = |value: f64| {
+            let mut found = Solutions::<N, 64>::new();
+            request
+                .free(FreeJoint::Value(value))
+                .solve_on(chain, pose, &mut found);
+            !found.is_empty()
+        };
+        // The boundary between `inside` (solvable) and `outside`, to FREE_TOLERANCE.
+        let edge = |mut inside: f64, mut outside: f64| {
+            while (outside - inside).abs() > FREE_TOLERANCE {
+                let middle = 0.5 * (inside + outside);
+                if solvable(middle) {
+                    inside = middle;
+                } else {
+                    outside = middle;
+                }
+            }
+            inside
+        };
+        let step = (to - from) / (FREE_SAMPLES - 1) as f64;
+        let mut count = 0;
+        let mut open: Option<f64> = None;
+        let mut previous = from;
+        for k in 0..FREE_SAMPLES {
+            let value = if k + 1 == FREE_SAMPLES {
+                to
+            } else {
+                from + k as f64 * step
+            };
+            match (solvable(value), open) {
+                (true, None) => open = Some(if k == 0 { value } else { edge(value, previous) }),
+                (false, Some(start)) => {
+                    if count < out.len() {
+                        out[count] = (start, edge(previous, value));
+                    }
+                    count += 1;
+                    open = None;
+                }
+                _ => {}
+            }
+            previous = value;
+        }
+        if let Some(start) = open {
+            if count < out.len() {
+                out[count] = (start, to);
+            }
+            count += 1;
+        }
+        count.min(out.len())
+    }
+
     /// [`IkRequest::solve`] on any [`IkChain`], into a given container (cleared first).
     pub fn solve_on<const CAP: usize>(
         &self,
@@ -341,7 +447,7 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
             fk_sincos: None,
         };
         let mut moved = *q;
-        for _ in 0..8 {
+        for _ in 0..SLIDE_STEPS {
             let a = task_jacobian(&self.chain.jacobian(&moved), &self.task, self.hold);
             let toward: [f64; N] = core::array::from_fn(|i| goal[i] - moved[i]);
             let step = nullspace::self_motion(&a, &self.task, &toward);
