@@ -31,10 +31,14 @@ const POSES: usize = 30;
 const KNOWN_LOST: usize = 65;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
-/// Wrist-singular UR poses (of 2400) whose exact seed is not returned first, and calibrated
-/// UR5e poses (of 300) lost: the known gaps named in `ur_wrists_at_q5_zero_lose_no_pose`.
-const KNOWN_SEED_MISSED: usize = 713;
+/// Wrist-singular poses of seven UR arms (of 2100) whose exact seed is not returned first (the
+/// known gap named in `ur_wrists_at_q5_zero_lose_no_pose`).
+const KNOWN_SEED_MISSED: usize = 437;
+/// Calibrated UR5e poses at q5 = 0 (of 300) lost, and seeds not returned.
+#[cfg(not(clippy))]
 const KNOWN_CALIBRATED_LOST: usize = 20;
+#[cfg(not(clippy))]
+const KNOWN_CALIBRATED_SEED_MISSED: usize = 276;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 
@@ -461,8 +465,7 @@ fn wrist_singular_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usiz
 #[test]
 fn ur_wrists_at_q5_zero_lose_no_pose() {
     use kinc_tests::robots::{
-        ur3::Ur3, ur3e::Ur3e, ur5::Ur5, ur5e::Ur5e, ur5e_calibrated::Ur5eCalibrated, ur10::Ur10,
-        ur10e::Ur10e, ur16e::Ur16e,
+        ur3::Ur3, ur3e::Ur3e, ur5::Ur5, ur5e::Ur5e, ur10::Ur10, ur10e::Ur10e, ur16e::Ur16e,
     };
     // Before the representatives: 114 of 3000 UR5e poses at q5 = 0 or 1e-12 had none.
     let lost = [
@@ -473,20 +476,30 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
         wrist_singular_poses_lost::<Ur10>(5),
         wrist_singular_poses_lost::<Ur10e>(6),
         wrist_singular_poses_lost::<Ur16e>(7),
-        wrist_singular_poses_lost::<Ur5eCalibrated>(8),
     ];
     println!("(lost, seed missed) per arm: {lost:?}");
-    // The ideal arms lose no pose (the calibrated one is the known gap below).
     assert!(
-        lost[..7].iter().all(|&(empty, _)| empty == 0),
+        lost.iter().all(|&(empty, _)| empty == 0),
         "poses without a solution: {lost:?}"
     );
-    // Known gaps, measured: the calibrated UR5e, for which q5 = 0 is only nearly singular on
-    // the real geometry, loses some of these poses (refinement from the ideal model's
-    // representative does not converge); and the seed's split is reached by sliding along
-    // the self-motion from the representative, which can stop at a nearer point of the
-    // self-motion loop that is not the seed (about one pose in five).
-    assert!(lost[7].0 <= KNOWN_CALIBRATED_LOST, "{lost:?}");
+    // Known gap, measured: the seed's split is reached by sliding along the self-motion from
+    // the representative, which can stop at a nearer point of the self-motion loop that is
+    // not the seed (about one pose in five).
     let missed: usize = lost.iter().map(|&(_, missed)| missed).sum();
     assert!(missed <= KNOWN_SEED_MISSED, "{missed} seeds not returned");
+}
+
+/// Known gap, measured: on the calibrated UR5e q5 = 0 is only nearly singular on the real
+/// geometry, and refinement from the ideal model's representative does not always converge.
+#[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
+#[test]
+fn calibrated_ur_wrists_at_q5_zero() {
+    use kinc_tests::robots::ur5e_calibrated::Ur5eCalibrated;
+    let (lost, missed) = wrist_singular_poses_lost::<Ur5eCalibrated>(8);
+    println!("calibrated UR5e: {lost} of 300 lost, {missed} seeds not returned");
+    assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
+    assert!(
+        missed <= KNOWN_CALIBRATED_SEED_MISSED,
+        "{missed} seeds not returned"
+    );
 }
