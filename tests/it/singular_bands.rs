@@ -31,14 +31,10 @@ const POSES: usize = 30;
 const KNOWN_LOST: usize = 65;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
-/// Wrist-singular poses of seven UR arms (of 2100) whose exact seed is not returned first (the
-/// known gap named in `ur_wrists_at_q5_zero_lose_no_pose`).
-const KNOWN_SEED_MISSED: usize = 437;
-/// Calibrated UR5e poses at q5 = 0 (of 300) lost, and seeds not returned.
+/// Calibrated UR5e poses at q5 = 0 (of 300) without a solution (the known gap named in
+/// `calibrated_ur_wrists_at_q5_zero`).
 #[cfg(not(clippy))]
 const KNOWN_CALIBRATED_LOST: usize = 20;
-#[cfg(not(clippy))]
-const KNOWN_CALIBRATED_SEED_MISSED: usize = 276;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 
@@ -482,15 +478,15 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
         lost.iter().all(|&(empty, _)| empty == 0),
         "poses without a solution: {lost:?}"
     );
-    // Known gap, measured: the seed's split is reached by sliding along the self-motion from
-    // the representative, which can stop at a nearer point of the self-motion loop that is
-    // not the seed (about one pose in five).
+    // Every seed comes back first (437 of 2100 did not when only the slide along the
+    // self-motion looked for the seed's split).
     let missed: usize = lost.iter().map(|&(_, missed)| missed).sum();
-    assert!(missed <= KNOWN_SEED_MISSED, "{missed} seeds not returned");
+    assert_eq!(missed, 0, "seeds not returned");
 }
 
 /// Known gap, measured: on the calibrated UR5e q5 = 0 is only nearly singular on the real
-/// geometry, and refinement from the ideal model's representative does not always converge.
+/// geometry, and refinement from the ideal model's candidates does not always converge (20 of
+/// 300 poses get no solution from the plain `ik`).
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_ur_wrists_at_q5_zero() {

@@ -5,8 +5,9 @@
 //! The defaults ask nothing more than the generated `ik` does. With a seed, the solutions
 //! come nearest first, each revolute joint at the `θ + 2πk` nearest the seed, and at a
 //! singularity (where a joint pair is degenerate, as a UR wrist at q5 = 0) the representative
-//! is slid along the self-motion to the seed's split. Without a seed, a singular
-//! representative outside the request's limits is slid within them.
+//! is slid along the self-motion towards the seed, and the seed itself refined onto the
+//! solutions gives the seed's own split. Without a seed, a singular representative outside
+//! the request's limits is slid within them.
 //!
 //! ```
 //! # use kinc_runtime::{InverseKinematics, Kinematics, ik::{IkRequest, FreeJoint}};
@@ -402,21 +403,65 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
         for (q, flagged) in solutions.iter() {
             let goal = self.goal(q, free);
             let mut q = nearest_variant(q, &goal, &self.lower, &self.upper, &self.revolute);
-            let singular = flagged || {
-                let a = task_jacobian(&self.chain.jacobian(&q), &self.task, self.hold);
-                is_singular(&a, &self.task)
-            };
+            let singular = flagged || self.is_singular_at(&q);
             if singular {
                 self.slide_toward(&mut q, &goal);
             }
-            let within = (0..N).all(|j| q[j] >= self.lower[j] && q[j] <= self.upper[j]);
-            let known = out
-                .as_slice()
-                .iter()
-                .any(|p| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= DUPLICATE));
-            if within && !known {
-                out.push(q, singular);
+            self.push_new(q, singular, out);
+        }
+        // The seed refined onto the solutions: at a singularity the slide from the
+        // representative can stop at a point of the self-motion nearer the seed than its
+        // neighbours but not the seed's own split, which this finds (an extra representative
+        // of its continuum when the slide found another); near one, the closed form's
+        // candidates may refine to other solutions than the seed's. A solution found again is
+        // not added twice.
+        if let Some(seed) = self.request.seed {
+            let mut q = self.goal(&seed, free);
+            let residual = refine(&mut q, &self.target, &self.exact(), REFINE_ITERATIONS);
+            if residual <= ACCEPT && q.iter().all(|x| x.is_finite()) {
+                let singular = self.is_singular_at(&q);
+                self.push_new(q, singular, out);
             }
+        }
+    }
+
+    /// Whether the task Jacobian at `q` has lost rank.
+    fn is_singular_at(&self, q: &[f64; N]) -> bool {
+        let a = task_jacobian(&self.chain.jacobian(q), &self.task, self.hold);
+        is_singular(&a, &self.task)
+    }
+
+    /// Adds `q` to `out` if it is within the limits and not there yet.
+    fn push_new<const CAP: usize>(&self, q: [f64; N], singular: bool, out: &mut Solutions<N, CAP>) {
+        let within = (0..N).all(|j| q[j] >= self.lower[j] && q[j] <= self.upper[j]);
+        let known = out
+            .as_slice()
+            .iter()
+            .any(|p| p.iter().zip(&q).all(|(a, b)| (a - b).abs() <= DUPLICATE));
+        if within && !known {
+            out.push(q, singular);
+        }
+    }
+
+    /// The chain's exact model under the request's limits, for refinement.
+    #[allow(clippy::type_complexity)] // closures over `self`: no type alias can name them
+    fn exact(
+        &self,
+    ) -> ExactChain<
+        '_,
+        N,
+        impl Fn(&[f64; N]) -> [[f64; 4]; 4] + '_,
+        impl Fn(&[f64; N]) -> SMatrix<f64, 6, N> + '_,
+    > {
+        ExactChain {
+            fk: |q: &[f64; N]| self.chain.fk_matrix(q),
+            jacobian: |q: &[f64; N]| self.chain.jacobian(q),
+            task: &self.task,
+            lower: &self.lower,
+            upper: &self.upper,
+            revolute: &self.revolute,
+            hold: self.hold,
+            fk_sincos: None,
         }
     }
 
@@ -436,16 +481,7 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
     /// Moves a singular solution along its self-motion towards `goal`, keeping it a solution
     /// of `target` (refined on the exact model); keeps `q` unless the move brings it nearer.
     fn slide_toward(&self, q: &mut [f64; N], goal: &[f64; N]) {
-        let chain = ExactChain {
-            fk: |q: &[f64; N]| self.chain.fk_matrix(q),
-            jacobian: |q: &[f64; N]| self.chain.jacobian(q),
-            task: &self.task,
-            lower: &self.lower,
-            upper: &self.upper,
-            revolute: &self.revolute,
-            hold: self.hold,
-            fk_sincos: None,
-        };
+        let chain = self.exact();
         let mut moved = *q;
         for _ in 0..SLIDE_STEPS {
             let a = task_jacobian(&self.chain.jacobian(&moved), &self.task, self.hold);
