@@ -494,8 +494,7 @@ fn calibrated_ur_wrists_at_q5_zero() {
     let (lost, missed) = wrist_singular_poses_lost::<Ur5eCalibrated>(8);
     println!("calibrated UR5e: {lost} of 300 lost, {missed} seeds not returned");
     assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
-    assert!(
-        missed <= KNOWN_CALIBRATED_SEED_MISSED,
-        "{missed} seeds not returned"
-    );
+    // With the source as the seed it is found (276 of 300 were not before the seed was refined
+    // onto the solutions).
+    assert_eq!(missed, 0, "seeds not returned");
 }
