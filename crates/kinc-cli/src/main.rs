@@ -30,6 +30,7 @@ macro_rules! say_raw {
 mod analyze;
 mod args;
 mod check;
+mod diff;
 mod ellipsoids;
 mod fk;
 mod generate;
@@ -83,6 +84,9 @@ enum Command {
     /// Follow one IK branch through a file of poses; report branch changes, singularities,
     /// limits and unreachable poses.
     Path(path::Args),
+    /// What changed between two robot files: joints, origins, axes, limits, the IK class, and
+    /// how far the tip moves.
+    Diff(diff::Args),
     /// Expand a xacro file and print the URDF (no ROS needed).
     Expand {
         /// A xacro file.
@@ -117,6 +121,7 @@ fn main() -> ExitCode {
         Command::Check(a) => check::run(&a),
         Command::Fk(a) => fk::run(&a),
         Command::Ik(a) => ik::run(&a),
+        Command::Diff(a) => diff::run(&a),
         Command::Path(a) => path::run(&a),
         Command::Schema(a) => init::schema(&a),
         Command::Init(a) => init::init(&a),

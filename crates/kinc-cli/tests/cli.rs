@@ -1390,3 +1390,70 @@ fn path_follows_one_branch_and_reports_the_wrist_singularity() {
     assert!(text.contains("solved  21 of 22 poses"), "{text}");
     assert!(text.contains("unreachable"), "{text}");
 }
+
+#[test]
+fn diff_reports_joint_changes_the_ik_class_and_the_tip_motion() {
+    let original = std::fs::read_to_string(format!("{ROOT}/robots/ur5e.yaml")).expect("ur5e");
+    // The base joint's offset 1 mm higher: the whole arm, and so the tip, moves 1 mm up.
+    let raised = original.replacen("d: 0.1625", "d: 0.1635", 1);
+    assert_ne!(raised, original);
+    let raised_path = temp_path("ur5e_raised.yaml");
+    std::fs::write(&raised_path, raised).expect("write");
+    let raised_arg = raised_path.to_str().expect("a UTF-8 temporary path");
+    let report = kinc(&[
+        "diff",
+        "robots/ur5e.yaml",
+        raised_arg,
+        "--samples",
+        "200",
+        "--format",
+        "json",
+    ])
+    .json("kinc diff");
+    assert_eq!(report["joints_added"], serde_json::json!([]));
+    assert_eq!(report["joints_removed"], serde_json::json!([]));
+    let changed = report["changed"].as_array().expect("changed");
+    assert_eq!(changed.len(), 1, "{changed:?}");
+    assert_eq!(changed[0]["joint"], "shoulder_lift_joint");
+    let moved = changed[0]["origin_translation"].as_f64().expect("moved");
+    assert!((moved - 1e-3).abs() < 1e-12, "{moved}");
+    assert_eq!(report["chain"]["ik_class_old"], "three-parallel");
+    assert_eq!(report["chain"]["ik_class_new"], "three-parallel");
+    let tip = &report["chain"]["tip"];
+    let position = tip["position"].as_f64().expect("position");
+    assert!((position - 1e-3).abs() < 1e-9, "{tip}");
+    assert!(tip["rotation"].as_f64().expect("rotation") < 1e-12, "{tip}");
+
+    // A file against itself: nothing changed.
+    let same = kinc(&[
+        "diff",
+        "robots/ur5e.yaml",
+        "robots/ur5e.yaml",
+        "--samples",
+        "10",
+    ])
+    .expect_code(0, "kinc diff of a file with itself")
+    .stdout();
+    assert!(same.contains("joints  the same"), "{same}");
+    assert!(same.contains("(unchanged)"), "{same}");
+
+    // A renamed joint: one removed, one added, and the tips are not compared.
+    let renamed = original.replace("wrist_3_joint", "flange_joint");
+    let renamed_path = temp_path("ur5e_renamed.yaml");
+    std::fs::write(&renamed_path, renamed).expect("write");
+    let report = kinc(&[
+        "diff",
+        "robots/ur5e.yaml",
+        renamed_path.to_str().expect("a UTF-8 temporary path"),
+        "--format",
+        "json",
+    ])
+    .json("kinc diff, renamed");
+    assert_eq!(report["joints_added"], serde_json::json!(["flange_joint"]));
+    assert_eq!(
+        report["joints_removed"],
+        serde_json::json!(["wrist_3_joint"])
+    );
+    assert!(report["chain"]["tip"].is_null());
+    kinc(&["diff", "robots/ur5e.yaml", raised_arg, "--samples", "0"]).expect_code(2, "no samples");
+}
