@@ -7,6 +7,7 @@ use crate::Failure;
 use crate::output::{self, FormatArg, Num, nums, text, text_nums};
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
+use kinc::geom::Frame;
 use kinc::ir::Joint;
 use kinc::model::Model;
 use kinc::sample::{SplitMix64, random_configuration};
@@ -131,8 +132,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
 
 /// How joint `a` became `b`, or `None` when nothing changed.
 fn joint_change(a: &Joint, b: &Joint) -> Option<JointChange> {
-    let moved = (a.origin.translation - b.origin.translation).norm();
-    let turned = rotation_angle(&(a.origin.rotation.transpose() * b.origin.rotation));
+    let (moved, turned) = distance(&a.origin, &b.origin);
     let axis = a.axis.angle(&b.axis);
     let limits = |j: &Joint| {
         [
@@ -163,15 +163,12 @@ fn joint_change(a: &Joint, b: &Joint) -> Option<JointChange> {
     changed.then_some(change)
 }
 
-/// The angle of a rotation matrix (rad), from its sine and cosine (accurate near 0, where
-/// `acos` of the trace loses half the digits).
-fn rotation_angle(r: &nalgebra::Matrix3<f64>) -> f64 {
-    let skew = nalgebra::Vector3::new(
-        r[(2, 1)] - r[(1, 2)],
-        r[(0, 2)] - r[(2, 0)],
-        r[(1, 0)] - r[(0, 1)],
-    );
-    (0.5 * skew.norm()).atan2(0.5 * (r.trace() - 1.0))
+/// How far apart two frames are: the distance between their origins (m) and the angle of the
+/// rotation between them (rad).
+fn distance(a: &Frame, b: &Frame) -> (f64, f64) {
+    let e = kinc_runtime::ik::pose_error(&b.to_matrix(), &a.to_matrix());
+    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (norm(&e[..3]), norm(&e[3..]))
 }
 
 /// The chains' IK classes and, when their joints match, the largest tip-pose difference.
@@ -187,9 +184,7 @@ fn chain_diff(old: &Chain, new: &Chain, samples: usize) -> ChainDiff {
         };
         for _ in 0..samples {
             let q = random_configuration(old, &mut rng);
-            let (a, b) = (kinc::eval::fk(old, &q), kinc::eval::fk(new, &q));
-            let position = (a.translation - b.translation).norm();
-            let rotation = rotation_angle(&(a.rotation.transpose() * b.rotation));
+            let (position, rotation) = distance(&kinc::eval::fk(old, &q), &kinc::eval::fk(new, &q));
             if position >= worst.position {
                 worst.position = position;
                 worst.at = nums(q.iter().copied());

@@ -335,12 +335,8 @@ impl Request {
     fn tip_target(&self, pose: &nalgebra::Isometry3<f64>) -> nalgebra::Isometry3<f64> {
         match self {
             Request::Plain { .. } => *pose,
-            Request::Full(full) => IkRequest::<0> {
-                tool: full.tool,
-                base: full.base,
-                ..IkRequest::new()
-            }
-            .tip_target(pose),
+            // The frames do not depend on the number of joints.
+            Request::Full(full) => full.request::<0>().tip_target(pose),
         }
     }
 }

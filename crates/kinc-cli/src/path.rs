@@ -107,13 +107,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         full.follow(&solver, &targets, &options)
     )?;
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
-    let unreachable: Vec<usize> = events
-        .iter()
-        .filter_map(|e| match e {
-            PathEvent::Unreachable { index } => Some(*index),
-            _ => None,
-        })
-        .collect();
+    let mut reached = vec![true; poses.len()];
+    for event in &events {
+        if let PathEvent::Unreachable { index } = event {
+            reached[*index] = false;
+        }
+    }
     let report = PathReport {
         chain: chain.label(),
         events: events
@@ -127,10 +126,10 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             .map(|(i, (q, (line, _)))| Step {
                 line: *line,
                 q: nums(q.iter().copied()),
-                reached: !unreachable.contains(&i),
+                reached: reached[i],
             })
             .collect(),
-        solved: poses.len() - unreachable.len(),
+        solved: reached.iter().filter(|r| **r).count(),
         joints: names,
     };
     output::print(&report, a.format.format)

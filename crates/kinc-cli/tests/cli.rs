@@ -1257,14 +1257,11 @@ fn wrist_path_file(name: &str) -> (PathBuf, Vec<[f64; 6]>) {
 #[test]
 fn ik_poses_writes_one_json_line_per_pose() {
     let (path, configurations) = wrist_path_file("wrist_path_ik.csv");
-    let out = kinc(&[
-        "ik",
-        "robots/ur5e.yaml",
-        "--poses",
-        path.to_str().expect("a UTF-8 temporary path"),
-    ])
-    .expect_code(0, "kinc ik --poses")
-    .stdout();
+    let ik_poses = |file: &PathBuf| {
+        let file = file.to_str().expect("a UTF-8 temporary path");
+        kinc(&["ik", "robots/ur5e.yaml", "--poses", file])
+    };
+    let out = ik_poses(&path).expect_code(0, "kinc ik --poses").stdout();
     let lines: Vec<Value> = out
         .lines()
         .map(|l| serde_json::from_str(l).expect("a JSON line"))
@@ -1291,44 +1288,26 @@ fn ik_poses_writes_one_json_line_per_pose() {
     // A bad line is named with its file and line.
     let bad = temp_path("bad_poses.csv");
     std::fs::write(&bad, "0,0,0.5,0,0,0,1\n0,0,0.5,0,0\n").expect("write");
-    let err = kinc(&[
-        "ik",
-        "robots/ur5e.yaml",
-        "--poses",
-        bad.to_str().expect("a UTF-8 temporary path"),
-    ])
-    .expect_code(2, "a short pose line")
-    .stderr;
+    let err = ik_poses(&bad).expect_code(2, "a short pose line").stderr;
     assert!(
         err.contains("bad_poses.csv:2") && err.contains("7 values"),
         "{err}"
     );
     let empty = temp_path("no_poses.csv");
     std::fs::write(&empty, "# nothing\n").expect("write");
-    kinc(&[
-        "ik",
-        "robots/ur5e.yaml",
-        "--poses",
-        empty.to_str().expect("a UTF-8 temporary path"),
-    ])
-    .expect_code(2, "a file without poses");
+    ik_poses(&empty).expect_code(2, "a file without poses");
 }
 
 #[test]
 fn path_follows_one_branch_and_reports_the_wrist_singularity() {
     let (path, configurations) = wrist_path_file("wrist_path.csv");
     let seed = list(&configurations[0]);
-    let report = kinc(&[
-        "path",
-        "robots/ur5e.yaml",
-        "--poses",
-        path.to_str().expect("a UTF-8 temporary path"),
-        "--seed",
-        &seed,
-        "--format",
-        "json",
-    ])
-    .json("kinc path");
+    let path_json = |file: &PathBuf, what: &str| {
+        let file = file.to_str().expect("a UTF-8 temporary path");
+        let args = ["path", "robots/ur5e.yaml", "--poses", file, "--seed", &seed];
+        kinc(&[&args[..], &["--format", "json"]].concat()).json(what)
+    };
+    let report = path_json(&path, "kinc path");
     assert_eq!(report["solved"], 21);
     let steps = report["path"].as_array().expect("path");
     assert_eq!(steps.len(), 21);
@@ -1357,17 +1336,7 @@ fn path_follows_one_branch_and_reports_the_wrist_singularity() {
     let mut lines: Vec<&str> = text.lines().collect();
     lines.insert(8, "5,5,5,0,0,0,1");
     std::fs::write(&far, lines.join("\n")).expect("write");
-    let report = kinc(&[
-        "path",
-        "robots/ur5e.yaml",
-        "--poses",
-        far.to_str().expect("a UTF-8 temporary path"),
-        "--seed",
-        &seed,
-        "--format",
-        "json",
-    ])
-    .json("kinc path with a far pose");
+    let report = path_json(&far, "kinc path with a far pose");
     assert_eq!(report["solved"], 21);
     let unreachable: Vec<&Value> = report["events"]
         .as_array()

@@ -42,4 +42,4 @@ pub use request::{
     FREE_SAMPLES, FREE_TOLERANCE, FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP,
 };
 pub use solutions::{Sink, SolutionSet, Solutions};
-pub use task::Task;
+pub use task::{Task, pose_error};

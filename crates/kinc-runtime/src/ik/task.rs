@@ -61,6 +61,14 @@ impl Task {
 
 /// `[Δp; Δω]`: the translation and the rotation (as a rotation vector, of length the rotation
 /// angle, up to π) that take `actual` to `target`, in the base frame.
+///
+/// ```
+/// let identity = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+/// let mut raised = identity;
+/// raised[2][3] = 1e-3;
+/// let e = kinc_runtime::ik::pose_error(&raised, &identity);
+/// assert_eq!(e, [0.0, 0.0, 1e-3, 0.0, 0.0, 0.0]);
+/// ```
 pub fn pose_error(target: &[[f64; 4]; 4], actual: &[[f64; 4]; 4]) -> [f64; 6] {
     // R = R_t · R_aᵀ
     let mut r = [[0.0; 3]; 3];

@@ -1507,13 +1507,7 @@ impl Executor {
         solutions: &mut Solutions<N, CAP>,
     ) {
         let Some(table) = &self.search else { return };
-        let mut found = Candidates::<6, CAP>::new();
-        kinc_runtime::__private::search::offset_wrist(table, target, &mut found);
-        let array = |v: &[f64; 6]| -> [f64; N] { std::array::from_fn(|i| v[i]) };
-        let mut raw = Candidates::<N, CAP>::new();
-        for (q, sin, cos, singular) in found.iter() {
-            raw.push(array(q), array(sin), array(cos), singular);
-        }
+        let raw = super::search::candidates::<N, CAP>(table, target);
         let model = self.model(|q| self.chain.fk(q), limits);
         kinc_runtime::__private::finish(&raw, target, &model, solutions);
     }

@@ -6,6 +6,7 @@ use super::geometry::{Line, ZeroPose};
 use super::{Analysis, Class, joint_label, labels};
 use crate::chain::{Chain, MotionKind};
 use crate::tolerance;
+use kinc_runtime::__private::Candidates;
 use kinc_runtime::__private::search::{OffsetWrist, Search};
 use kinc_runtime::ik::Task;
 use kinc_runtime::poe::Poe6;
@@ -101,4 +102,21 @@ fn poe(zero: &ZeroPose) -> Poe6 {
         p: std::array::from_fn(|i| (point(i + 1) - point(i)).into()),
         tip_rotation: std::array::from_fn(|row| std::array::from_fn(|col| r[(row, col)])),
     }
+}
+
+/// The search's candidates for the 4×4 tip pose `target`, as candidates of a chain of `N`
+/// variables (a search chain has 6): for the interpreter and the executor alike.
+pub(super) fn candidates<const N: usize, const CAP: usize>(
+    table: &OffsetWrist,
+    target: &[[f64; 4]; 4],
+) -> Candidates<N, CAP> {
+    let mut found = Candidates::<6, CAP>::new();
+    kinc_runtime::__private::search::offset_wrist(table, target, &mut found);
+    let array =
+        |v: &[f64; 6]| -> [f64; N] { std::array::from_fn(|i| v.get(i).copied().unwrap_or(0.0)) };
+    let mut raw = Candidates::<N, CAP>::new();
+    for (q, sin, cos, singular) in found.iter() {
+        raw.push(array(q), array(sin), array(cos), singular);
+    }
+    raw
 }

@@ -103,12 +103,7 @@ impl<'a> Solver<'a> {
         let mut out = Collect::<N>(Vec::new());
         match (&self.analysis.plan, &self.analysis.search) {
             (None, Some(table)) => {
-                let mut found = kinc_runtime::__private::Candidates::<6, SEARCH_CANDIDATES>::new();
-                kinc_runtime::__private::search::offset_wrist(table, &target_matrix, &mut found);
-                let mut raw = kinc_runtime::__private::Candidates::<N, SEARCH_CANDIDATES>::new();
-                for (q, sin, cos, singular) in found.iter() {
-                    raw.push(array(q), array(sin), array(cos), singular);
-                }
+                let raw = super::search::candidates::<N, SEARCH_CANDIDATES>(table, &target_matrix);
                 kinc_runtime::__private::finish(&raw, &target_matrix, &exact, &mut out);
             }
             (Some(plan), _) => {
