@@ -215,6 +215,65 @@ fn every_corpus_file_gives_its_diagnostics() {
     );
 }
 
+/// The corpus again with every `\n` written as a lone `\r` (classic Mac) and as `\r\n`
+/// (Windows): each file gives the same diagnostics at the same lines and columns, so that no
+/// front-end reads a file with other line endings as one long line (or one long comment).
+#[test]
+fn every_corpus_file_reads_the_same_with_cr_and_crlf_line_endings() {
+    let root = kinc_tests::workspace_root().join("tests/corpus");
+    let manifest = std::fs::read_to_string(root.join("expected.txt")).expect("read expected.txt");
+    let (cases, manifest_problems) = read_manifest(&manifest);
+    assert!(manifest_problems.is_empty(), "{manifest_problems:?}");
+    let mut problems = Vec::new();
+    for (path, expected) in &cases {
+        let bytes = std::fs::read(root.join(path)).expect("read a corpus file");
+        for (ending, spelled) in [("CR", &b"\r"[..]), ("CRLF", &b"\r\n"[..])] {
+            let mut converted = Vec::with_capacity(bytes.len() * 2);
+            for &b in &bytes {
+                if b == b'\n' {
+                    converted.extend_from_slice(spelled);
+                } else {
+                    converted.push(b);
+                }
+            }
+            let shown = format!("tests/corpus/{path}");
+            for problem in check_case(&shown, &converted, expected) {
+                problems.push(format!("{path} ({ending}): {problem}"));
+            }
+        }
+    }
+    // And the shipped robots load to the same joints with either ending.
+    for entry in std::fs::read_dir(kinc_tests::workspace_root().join("robots")).expect("robots/") {
+        let path = entry.expect("a robot file").path();
+        if path.extension().is_none_or(|e| e == "md") {
+            continue;
+        }
+        let bytes = std::fs::read(&path).expect("read a robot file");
+        let shown = path.to_string_lossy().into_owned();
+        let joints = |bytes: &[u8]| {
+            let loaded = kinc::front::load_bytes(&shown, bytes);
+            loaded.model.map(|m| m.dof())
+        };
+        let lf = joints(&bytes);
+        let cr: Vec<u8> = bytes
+            .iter()
+            .map(|&b| if b == b'\n' { b'\r' } else { b })
+            .collect();
+        if lf.is_none() || joints(&cr) != lf {
+            problems.push(format!(
+                "{shown}: {lf:?} joints with LF, {:?} with CR",
+                joints(&cr)
+            ));
+        }
+    }
+    assert!(
+        problems.is_empty(),
+        "{} problem(s):\n- {}",
+        problems.len(),
+        problems.join("\n- ")
+    );
+}
+
 #[test]
 fn the_manifest_reader_rejects_malformed_lines() {
     let (cases, problems) = read_manifest(

@@ -260,11 +260,15 @@ impl SourceFile {
     /// Offsets past the end are clamped, and offsets inside a UTF-8 sequence are moved back to
     /// its first byte, so any pair of offsets gives a valid span. A span starting at the end
     /// of a non-empty file starts at its last character instead: that is where a renderer
-    /// shows it, so the line and column given agree with the `-->` line of [`render`].
+    /// shows it, so the line and column given agree with the `-->` line of [`render`]; a
+    /// final `\r\n` counts as one character, so the column does not depend on line endings.
     pub fn span(&self, start: usize, end: usize) -> Span {
         let mut start = self.floor_char_boundary(start.min(self.text.len()));
         if start == self.text.len() && start > 0 {
             start = self.floor_char_boundary(start - 1);
+            if self.text.ends_with("\r\n") && start > 0 {
+                start -= 1;
+            }
         }
         let end = self.floor_char_boundary(end.clamp(start, self.text.len()));
         let line_index = match self.line_starts.binary_search(&start) {

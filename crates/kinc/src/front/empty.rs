@@ -12,8 +12,11 @@ pub(crate) fn empty_file(source: &SourceFile, what: &str) -> Diagnostic {
     .with_hint("a robot file needs a <robot> element (URDF) or a `name:` key (YAML)")
 }
 
+/// Whether `text` holds nothing but blank lines and comments. Lines end at `\n`, `\r\n` or a
+/// lone `\r` (YAML's three line breaks), so that a file saved with old Mac line endings is
+/// not one long comment.
 pub(crate) fn is_blank(text: &str) -> bool {
-    text.lines().all(|l| {
+    text.split(['\n', '\r']).all(|l| {
         let l = l.trim();
         l.is_empty() || l.starts_with('#')
     })
