@@ -58,6 +58,17 @@ pub enum Node {
     Neg(Id),
 }
 
+/// One step of straight-line code over a [`Dag`] (see [`Dag::schedule`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step {
+    /// The bound values from here on belong to this joint block (a place for a comment).
+    Block(u32),
+    /// The sine and cosine of angle slot `a`, as far as the outputs read them.
+    Trig(u32),
+    /// A temporary for this node.
+    Bind(Id),
+}
+
 /// An expression DAG.
 #[derive(Debug, Clone, Default)]
 pub struct Dag {
@@ -323,6 +334,69 @@ impl Dag {
             }
         }
         uses
+    }
+
+    /// The order in which straight-line code computes `outputs`, the same for every back-end:
+    /// each joint's sine and cosine once, a temporary for every value used more than once or
+    /// nested deeper than `max_inline_depth` (so that a long chain's sums stay flat for the
+    /// compiler), everything else inlined where it is used, and a [`Step::Block`] where the
+    /// joint block of the bound values changes.
+    ///
+    /// ```
+    /// use kinc::expr::{Dag, Step};
+    /// let mut dag = Dag::new();
+    /// let angle = dag.angle(0, 1.0, 0.0);
+    /// let (s, c) = (dag.sin(angle), dag.cos(angle));
+    /// let twice = dag.add(s, s);
+    /// let steps = dag.schedule(&[dag.mul(twice, c), twice], 16);
+    /// assert_eq!(steps, [Step::Block(0), Step::Trig(0), Step::Bind(twice)]);
+    /// ```
+    pub fn schedule(&self, outputs: &[Id], max_inline_depth: usize) -> Vec<Step> {
+        let live = self.live(outputs);
+        let mut uses = self.use_counts(&live);
+        for &o in outputs {
+            uses[o as usize] += 1;
+        }
+        let mut depth = vec![1usize; self.nodes.len()];
+        let mut block = None;
+        let mut trig_done: Vec<u32> = Vec::new();
+        let mut steps = Vec::new();
+        for id in 0..self.nodes.len() as Id {
+            if !live[id as usize] {
+                continue;
+            }
+            let node = self.node(id);
+            let nested = match node {
+                Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
+                    1 + depth[a as usize].max(depth[b as usize])
+                }
+                Node::Neg(a) => 1 + depth[a as usize],
+                Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => 1,
+            };
+            let step = match node {
+                Node::Sin(slot) | Node::Cos(slot) if !trig_done.contains(&slot) => {
+                    trig_done.push(slot);
+                    Some(Step::Trig(slot))
+                }
+                Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..)
+                    if uses[id as usize] > 1 || nested > max_inline_depth =>
+                {
+                    Some(Step::Bind(id))
+                }
+                _ => None,
+            };
+            depth[id as usize] = if step.is_some() { 1 } else { nested };
+            let Some(step) = step else {
+                continue;
+            };
+            let node_block = self.block_of(id);
+            if block != Some(node_block) {
+                block = Some(node_block);
+                steps.push(Step::Block(node_block));
+            }
+            steps.push(step);
+        }
+        steps
     }
 
     /// Number of arithmetic operations (add, sub, mul, neg) among the live nodes.

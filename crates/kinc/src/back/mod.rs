@@ -5,3 +5,7 @@
 //! per chain.
 
 pub mod rust;
+
+/// The deepest an inlined expression nests in generated straight-line code before it is bound
+/// to a temporary (see [`crate::expr::Dag::schedule`]).
+pub(crate) const MAX_INLINE_DEPTH: usize = 16;

@@ -4,7 +4,7 @@
 
 use super::literal::float;
 use crate::chain::{Chain, MotionKind};
-use crate::expr::{Dag, Id, Node};
+use crate::expr::{Dag, Id, Node, Step};
 use crate::symbolic::SymbolicKinematics;
 use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
@@ -223,17 +223,11 @@ impl Body {
     }
 }
 
-/// The deepest an inlined expression nests before it is bound to a temporary.
-const MAX_INLINE_DEPTH: usize = 16;
-
-/// Emits the live part of `dag` needed for `outputs`: `let` bindings for shared values and
-/// `sin_cos` pairs, single-use values inlined, a comment where each joint's block begins.
+/// Emits the live part of `dag` needed for `outputs` in the order of [`Dag::schedule`]:
+/// `let` bindings for shared values and `sin_cos` pairs, single-use values inlined, a comment
+/// where each joint's block begins.
 fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Body {
     let live = dag.live(outputs);
-    let mut uses = dag.use_counts(&live);
-    for &o in outputs {
-        uses[o as usize] += 1;
-    }
     let mut emitter = Emitter {
         dag,
         names: HashMap::new(),
@@ -243,48 +237,16 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Bo
         trig,
         given: Vec::new(),
     };
-    let mut depth = vec![1usize; dag.len()];
-    let mut block = None;
     let mut temporaries: u32 = 0;
-    let mut emitted_slots: Vec<u32> = Vec::new();
-    for id in 0..dag.len() as Id {
-        if !live[id as usize] {
-            continue;
-        }
-        let node = dag.node(id);
-        // How deep the expression would nest if inlined here: past `MAX_INLINE_DEPTH` it is
-        // bound, so that a long chain's sums stay flat for rustc and LLVM.
-        let nested = match node {
-            Node::Add(a, b) | Node::Sub(a, b) | Node::Mul(a, b) => {
-                1 + depth[a as usize].max(depth[b as usize])
+    for step in dag.schedule(outputs, crate::back::MAX_INLINE_DEPTH) {
+        match step {
+            Step::Block(block) => {
+                if let Some(label) = labels.get(block as usize) {
+                    emitter.statements.push(super::comment(label));
+                }
             }
-            Node::Neg(a) => 1 + depth[a as usize],
-            Node::Const(_) | Node::Var(_) | Node::Sin(_) | Node::Cos(_) => 1,
-        };
-        let binding = match node {
-            Node::Sin(slot) | Node::Cos(slot) => !emitted_slots.contains(&slot),
-            Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..) => {
-                uses[id as usize] > 1 || nested > MAX_INLINE_DEPTH
-            }
-            Node::Const(_) | Node::Var(_) => false,
-        };
-        depth[id as usize] = if binding { 1 } else { nested };
-        if !binding {
-            continue;
-        }
-        let node_block = dag.block_of(id);
-        if block != Some(node_block) {
-            block = Some(node_block);
-            if let Some(label) = labels.get(node_block as usize) {
-                emitter.statements.push(super::comment(label));
-            }
-        }
-        match node {
-            Node::Sin(slot) | Node::Cos(slot) => {
-                emitted_slots.push(slot);
-                emitter.sin_cos(slot, &live);
-            }
-            _ => {
+            Step::Trig(slot) => emitter.sin_cos(slot, &live),
+            Step::Bind(id) => {
                 temporaries += 1;
                 let name = format_ident!("t{}", temporaries);
                 let value = emitter.expression(id);
