@@ -348,7 +348,8 @@ impl Dag {
     /// let angle = dag.angle(0, 1.0, 0.0);
     /// let (s, c) = (dag.sin(angle), dag.cos(angle));
     /// let twice = dag.add(s, s);
-    /// let steps = dag.schedule(&[dag.mul(twice, c), twice], 16);
+    /// let product = dag.mul(twice, c);
+    /// let steps = dag.schedule(&[product, twice], 16);
     /// assert_eq!(steps, [Step::Block(0), Step::Trig(0), Step::Bind(twice)]);
     /// ```
     pub fn schedule(&self, outputs: &[Id], max_inline_depth: usize) -> Vec<Step> {
