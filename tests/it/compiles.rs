@@ -70,7 +70,7 @@ chain: {base: left2, tip: right2}
 ";
 
 /// Every robot of this test: its module name, file name and text, and the DOF of its chain.
-fn robots() -> Vec<(String, String, String, usize)> {
+pub(crate) fn robots() -> Vec<(String, String, String, usize)> {
     let yaml =
         |name: &str, text: String, dof| (name.to_string(), format!("{name}.yaml"), text, dof);
     let mut robots = vec![

@@ -1,4 +1,5 @@
 //! kinc's integration tests, compiled as one test binary.
+mod c_back;
 mod classes;
 mod compiles;
 mod corpus;

@@ -1,4 +1,4 @@
-//! `kinc generate FILE [--chain BASE:TIP] [--name NAME] [-o OUT [--check]]`
+//! `kinc generate FILE [--chain BASE:TIP] [--name NAME] [--lang rust|c] [-o OUT [--check]]`
 
 use crate::Failure;
 use crate::args::{self, ChainsArgs};
@@ -13,8 +13,13 @@ pub struct Args {
     /// The generated type's name (with --chain; default: derived from the robot and tip).
     #[arg(long)]
     name: Option<String>,
-    /// Write to this file instead of standard output.
-    #[arg(short, long, value_name = "FILE")]
+    /// The language: `rust` (one module) or `c` (a C99 header and source: FK, link frames,
+    /// Jacobian, names and limits; no IK yet).
+    #[arg(long, value_enum, default_value_t = Lang::Rust)]
+    lang: Lang,
+    /// Write to this file instead of standard output (with --lang c: into this folder, as
+    /// `<robot>.h` and `<robot>.c`).
+    #[arg(short, long, value_name = "PATH", required_if_eq("lang", "c"))]
     output: Option<PathBuf>,
     /// Write nothing: exit 1 and print a unified diff when the -o file is not what would be
     /// generated (for crates that commit their generated code).
@@ -22,7 +27,14 @@ pub struct Args {
     check: bool,
 }
 
-/// Prints (or writes) the generated Rust module.
+/// A back-end.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Lang {
+    Rust,
+    C,
+}
+
+/// Prints (or writes) the generated Rust module, or writes the C files.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let model = crate::load_model(&a.chains.file)?;
     let selection = match &a.chains.chain {
@@ -38,19 +50,51 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         None if a.name.is_some() => return Err(Failure::Usage("--name needs --chain".into())),
         None => Selection::Principal,
     };
-    let generated = kinc::generate(&model, &args::shown_path(&a.chains.file), &selection).map_err(
-        |e| match e {
-            SelectionError::TypeName { .. } => Failure::Usage(format!("--name: {e}")),
-            e => Failure::Usage(e.to_string()),
-        },
-    )?;
-    for renamed in generated.chains.iter().filter_map(|c| c.renamed.as_ref()) {
-        eprintln!("warning: {renamed}");
+    let source = args::shown_path(&a.chains.file);
+    let selection_error = |e| match e {
+        SelectionError::TypeName { .. } => Failure::Usage(format!("--name: {e}")),
+        e => Failure::Usage(e.to_string()),
+    };
+    let files = match a.lang {
+        Lang::Rust => {
+            let generated = kinc::generate(&model, &source, &selection).map_err(selection_error)?;
+            warn_renamed(&generated.chains);
+            match &a.output {
+                Some(path) => vec![(path.clone(), generated.code)],
+                None => return crate::emit_document(&generated.code),
+            }
+        }
+        Lang::C => {
+            let generated =
+                kinc::generate_c(&model, &source, &selection).map_err(selection_error)?;
+            warn_renamed(&generated.chains);
+            let dir = a.output.clone().unwrap_or_default();
+            let c = generated.files;
+            vec![
+                (dir.join(format!("{}.h", c.stem)), c.header),
+                (dir.join(format!("{}.c", c.stem)), c.source),
+            ]
+        }
+    };
+    let mut stale = false;
+    for (path, code) in &files {
+        if a.check {
+            stale |= check(path, code).is_err();
+        } else {
+            args::write_output(path, code, &a.chains.file)?;
+        }
     }
-    match &a.output {
-        Some(path) if a.check => check(path, &generated.code),
-        Some(path) => args::write_output(path, &generated.code, &a.chains.file),
-        None => crate::emit_document(&generated.code),
+    if stale {
+        Err(Failure::Reported)
+    } else {
+        Ok(())
+    }
+}
+
+/// Warns about chains whose type names were changed to keep them apart.
+fn warn_renamed(chains: &[kinc::compile::NamedChain]) {
+    for renamed in chains.iter().filter_map(|c| c.renamed.as_ref()) {
+        eprintln!("warning: {renamed}");
     }
 }
 

@@ -61,6 +61,35 @@ pub struct Generated {
     pub code: String,
 }
 
+/// What one robot file compiles to with the C back-end.
+#[derive(Debug, Clone)]
+pub struct GeneratedC {
+    /// The chains compiled, with their analyses and type names (the C prefixes derive from
+    /// them).
+    pub chains: Vec<NamedChain>,
+    /// The header and source files.
+    pub files: back::c::CFiles,
+}
+
+/// [`generate`] with the C back-end ([`back::c`]): a header and a source file for the chains
+/// of `model` that `selection` asks for.
+///
+/// ```
+/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5e.yaml")).unwrap();
+/// let model = kinc::front::load_str("ur5e.yaml", &text).model.unwrap();
+/// let generated = kinc::generate_c(&model, "robots/ur5e.yaml", &kinc::compile::Selection::Principal).unwrap();
+/// assert!(generated.files.header.contains("#define UR5E_DOF 6"));
+/// ```
+pub fn generate_c(
+    model: &Model,
+    source: &str,
+    selection: &Selection,
+) -> Result<GeneratedC, SelectionError> {
+    let chains = compile::select(model, selection)?;
+    let files = back::c::generate(model, &source.replace('\\', "/"), &chains);
+    Ok(GeneratedC { chains, files })
+}
+
 /// The compiler after validation, in one call: the chains of `model` that `selection` asks
 /// for, analysed ([`compile::select`]) and emitted as one Rust module ([`back::rust`]);
 /// `source` is the robot file's path as the header shows it (written with `/` on every

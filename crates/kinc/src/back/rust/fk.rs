@@ -3,7 +3,7 @@
 //! expression DAG of [`crate::symbolic`].
 
 use super::literal::float;
-use crate::chain::{Chain, MotionKind};
+use crate::chain::Chain;
 use crate::expr::{Dag, Id, Node, Step};
 use crate::symbolic::SymbolicKinematics;
 use proc_macro2::{Ident, Literal, TokenStream};
@@ -16,7 +16,7 @@ pub(super) fn fk_functions(chain: &Chain) -> TokenStream {
     let n = Literal::usize_unsuffixed(chain.dof());
     let links = Literal::usize_unsuffixed(chain.segments.len());
     let kinematics = SymbolicKinematics::build(chain);
-    let labels = block_labels(chain);
+    let labels = crate::back::block_labels(chain);
     let tip_frame = kinematics.tip();
     let sc_body = function_body(&kinematics.dag, &tip_frame.entries(), &labels, Trig::Given);
     let (fk_trig, fk_sin, fk_cos) = trig_arguments(chain.dof(), &sc_body.given);
@@ -91,59 +91,6 @@ pub(super) fn fk_functions(chain: &Chain) -> TokenStream {
 fn matrix(entries: &[TokenStream]) -> TokenStream {
     let rows = entries.chunks(4).map(|r| quote!([#(#r),*]));
     quote!([#(#rows),*, [0.0, 0.0, 0.0, 1.0]])
-}
-
-/// One comment per chain segment (and one for the Jacobian block after them).
-fn block_labels(chain: &Chain) -> Vec<String> {
-    let mut labels: Vec<String> = chain
-        .segments
-        .iter()
-        .map(|s| match &s.motion {
-            Some(m) => {
-                let kind = match m.kind {
-                    MotionKind::Rotate => "revolute",
-                    MotionKind::Translate => "prismatic",
-                };
-                let axis = axis_name(&m.axis);
-                let variable = &chain.variables[m.variable];
-                let coupling = if m.scale == 1.0 && m.offset == 0.0 {
-                    String::new()
-                } else {
-                    format!(", {} x q[{}] {:+}", m.scale, m.variable, m.offset)
-                };
-                let mimic = if variable.name == m.joint {
-                    String::new()
-                } else {
-                    format!(" following {}", variable.name)
-                };
-                format!(
-                    "joint {}: {} ({kind} about {axis}{coupling}{mimic}) -> {}",
-                    m.variable + 1,
-                    m.joint,
-                    s.link
-                )
-            }
-            None => format!("fixed -> {}", s.link),
-        })
-        .collect();
-    labels.push("Jacobian columns".to_string());
-    labels
-}
-
-fn axis_name(axis: &nalgebra::Vector3<f64>) -> String {
-    for (name, unit) in [
-        ("x", nalgebra::Vector3::x()),
-        ("y", nalgebra::Vector3::y()),
-        ("z", nalgebra::Vector3::z()),
-    ] {
-        if *axis == unit {
-            return name.to_string();
-        }
-        if *axis == -unit {
-            return format!("-{name}");
-        }
-    }
-    format!("[{}, {}, {}]", axis.x, axis.y, axis.z)
 }
 
 /// Where a generated function takes its joints' sines and cosines from.
