@@ -936,14 +936,37 @@ fn generate_lang_c_writes_a_header_and_a_source_into_a_folder() {
     assert!(run.stderr.contains("created folder"), "{}", run.stderr);
     let header = std::fs::read_to_string(dir.join("ur5e.h")).expect("ur5e.h");
     let source = std::fs::read_to_string(dir.join("ur5e.c")).expect("ur5e.c");
-    assert!(header.contains("void ur5e_fk(const double *q, double *pose);"), "{header}");
+    assert!(
+        header.contains("void ur5e_fk(const double *q, double *pose);"),
+        "{header}"
+    );
     assert!(source.contains("#include \"ur5e.h\""), "{source}");
-    kinc(&["generate", "--lang", "c", "robots/ur5e.yaml", "-o", out, "--check"])
-        .expect_code(0, "--check of fresh C files");
+    kinc(&[
+        "generate",
+        "--lang",
+        "c",
+        "robots/ur5e.yaml",
+        "-o",
+        out,
+        "--check",
+    ])
+    .expect_code(0, "--check of fresh C files");
     std::fs::write(dir.join("ur5e.c"), source.replace("ur5e_fk(", "old_fk(")).expect("edit");
-    let stale = kinc(&["generate", "--lang", "c", "robots/ur5e.yaml", "-o", out, "--check"]);
+    let stale = kinc(&[
+        "generate",
+        "--lang",
+        "c",
+        "robots/ur5e.yaml",
+        "-o",
+        out,
+        "--check",
+    ]);
     let stale = stale.expect_code(1, "--check of a stale C file");
-    assert!(stale.stdout().contains("+void ur5e_fk("), "{}", stale.stdout());
+    assert!(
+        stale.stdout().contains("+void ur5e_fk("),
+        "{}",
+        stale.stdout()
+    );
     assert!(stale.stderr.contains("ur5e.c is stale"), "{}", stale.stderr);
     // The C files go into a folder: there is no standard-output form.
     kinc(&["generate", "--lang", "c", "robots/ur5e.yaml"]).expect_code(2, "--lang c without -o");

@@ -13,7 +13,7 @@
 //!
 //! Names from the robot file reach the code only as C string literals (every byte other than
 //! printable ASCII written in octal, `"`, `\` and `?` escaped, so no trigraph forms) or in `//`
-//! comments escaped by [`line`] that never end in a backslash (which would continue the
+//! comments escaped by [`escape::line`](crate::escape::line) that never end in a backslash (which would continue the
 //! comment onto the next line of code).
 //!
 //! # Example
