@@ -8,6 +8,7 @@
 use crate::Failure;
 use crate::args::{self, ChainsArgs};
 use crate::output::{self, FormatArg};
+use crate::progress::Progress;
 use kinc::compile::CompiledChain;
 use kinc::sample::{SplitMix64, random_configuration};
 use kinc::symbolic::SymbolicKinematics;
@@ -69,12 +70,20 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         None => model.principal_chains(),
     };
     let mut random = SplitMix64::new(a.seed);
+    let samples = a.samples.max(1);
+    let mut progress = Progress::new(samples * chains.len(), "samples");
     let report = CheckReport(
-        chains
-            .into_iter()
-            .map(|c| check(&CompiledChain::new(c), a.samples.max(1), &mut random))
+        (chains.into_iter().enumerate())
+            .map(|(k, c)| {
+                let done = k * samples;
+                let compiled = CompiledChain::new(c);
+                check(&compiled, samples, &mut random, |i| {
+                    progress.update(done + i)
+                })
+            })
             .collect(),
     );
+    progress.finish();
     output::print(&report, a.format.format)?;
     if report.0.iter().all(|c| c.passed) {
         Ok(())
@@ -112,7 +121,13 @@ impl fmt::Display for CheckReport {
     }
 }
 
-fn check(compiled: &CompiledChain, samples: usize, random: &mut SplitMix64) -> ChainCheck {
+/// The checks of one chain; `done(i)` is called after each of its `samples` samples.
+fn check(
+    compiled: &CompiledChain,
+    samples: usize,
+    random: &mut SplitMix64,
+    mut done: impl FnMut(usize),
+) -> ChainCheck {
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
     let kinematics = SymbolicKinematics::build(chain);
     let solver = compiled.solver();
@@ -175,6 +190,7 @@ fn check(compiled: &CompiledChain, samples: usize, random: &mut SplitMix64) -> C
                 report.ik_recovered += 1;
             }
         }
+        done(i + 1);
     }
     let exact = report.fk_error <= EXACT
         && report.jacobian_error <= EXACT

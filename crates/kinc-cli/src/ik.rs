@@ -149,7 +149,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let solver = compiled.solver();
     if let Some(path) = &a.poses {
         let poses = poses::read(path)?;
-        let mut progress = poses::Progress::new(poses.len());
+        let mut progress = crate::progress::Progress::new(poses.len(), "poses");
         for (done, (line, target)) in poses.iter().enumerate() {
             let (solutions, truncated) = request.solve(&solver, chain.dof(), target)?;
             let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));

@@ -41,6 +41,7 @@ mod output;
 mod path;
 mod pose_task;
 mod poses;
+mod progress;
 mod selfmotion;
 mod validate;
 mod vision;

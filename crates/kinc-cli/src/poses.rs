@@ -1,11 +1,10 @@
 //! Pose files for `kinc ik --poses` and `kinc path --poses`: one pose per line,
 //! `x,y,z,qx,qy,qz,qw` (metres, unit quaternion), with blank lines and `#` comments skipped
-//! and an optional header line; and the progress line long inputs show on a terminal.
+//! and an optional header line.
 
 use crate::Failure;
 use kinc::geom::Frame;
 use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
-use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 /// The most bytes a pose file may have (about a million poses).
@@ -76,47 +75,4 @@ pub fn read(path: &Path) -> Result<Vec<(usize, Frame)>, Failure> {
 fn is_header(line: &str) -> bool {
     let names: String = line.chars().filter(|c| !c.is_whitespace()).collect();
     names.eq_ignore_ascii_case("x,y,z,qx,qy,qz,qw")
-}
-
-/// A `done/total` line on stderr, redrawn in place, for inputs long enough to wait for, and
-/// only when stderr is a terminal (never in pipes or logs).
-pub struct Progress {
-    total: usize,
-    shown: Option<usize>,
-    active: bool,
-}
-
-/// Inputs shorter than this show no progress.
-const PROGRESS_FROM: usize = 10_000;
-
-impl Progress {
-    /// Progress over `total` items.
-    pub fn new(total: usize) -> Progress {
-        Progress {
-            total,
-            shown: None,
-            active: total >= PROGRESS_FROM && std::io::stderr().is_terminal(),
-        }
-    }
-
-    /// `done` items are finished (redrawn at every whole percent).
-    pub fn update(&mut self, done: usize) {
-        if !self.active {
-            return;
-        }
-        let percent = done * 100 / self.total.max(1);
-        if self.shown != Some(percent) {
-            self.shown = Some(percent);
-            let mut err = std::io::stderr();
-            let _ = write!(err, "\r{done}/{} poses ({percent}%)", self.total);
-            let _ = err.flush();
-        }
-    }
-
-    /// Clears the progress line.
-    pub fn finish(&mut self) {
-        if self.active && self.shown.is_some() {
-            let _ = write!(std::io::stderr(), "\r\x1b[K");
-        }
-    }
 }
