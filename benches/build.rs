@@ -10,6 +10,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .robot("../robots/kr6r900_2.yaml")
         .robot("../robots/ur5.yaml")
         .robot("../robots/irb6640.yaml")
+        .robot("../robots/xarm6.yaml")
         .compile()?;
     Ok(())
 }

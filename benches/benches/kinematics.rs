@@ -6,7 +6,7 @@
 //! `cargo run -p kinc-bench --release --bin report` writes `docs/BENCHMARKS.md`.
 
 use criterion::{Bencher, BenchmarkId, Criterion, Throughput};
-use kinc_bench::generated::{Irb2400, Irb6640, Kr6r9002, Panda, Planar3r, Ur5, Ur5e};
+use kinc_bench::generated::{Irb2400, Irb6640, Kr6r9002, Panda, Planar3r, Ur5, Ur5e, Xarm6};
 use kinc_bench::ik::{self, IkAccuracy};
 use kinc_bench::k_peer::{self, KChain};
 use kinc_bench::opw_peer::{self, Opw};
@@ -175,6 +175,10 @@ fn main() {
     accuracy.insert(
         "ur5".into(),
         ik_robot::<Ur5, _>(&mut c, "ur5", "ur5.yaml", Ur5::ik_matrix).into(),
+    );
+    accuracy.insert(
+        "xarm6".into(),
+        ik_robot::<Xarm6, _>(&mut c, "xarm6", "xarm6.yaml", Xarm6::ik_matrix).into(),
     );
 
     c.final_summary();

@@ -31,7 +31,7 @@ pub fn generated_trig_calls(file: &str) -> usize {
     let rest = &code[start..];
     let end = rest[1..].find("pub fn ").map_or(rest.len(), |i| i + 1);
     let fk = &rest[..end];
-    [".sin_cos()", ".sin()", ".cos()"]
+    ["math::sin_cos(", "math::sin(", "math::cos("]
         .iter()
         .map(|call| fk.matches(call).count())
         .sum()

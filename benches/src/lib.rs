@@ -46,6 +46,7 @@ pub mod generated {
     kinc_runtime::include_kinematics!("kr6r900_2");
     kinc_runtime::include_kinematics!("ur5");
     kinc_runtime::include_kinematics!("irb6640");
+    kinc_runtime::include_kinematics!("xarm6");
 }
 
 /// A 4×4 row-major homogeneous matrix, the exchange format between libraries here.

@@ -53,11 +53,12 @@ pub const FK_ROBOTS: [(&str, &str); 3] = [
 
 /// The robots of the IK group: `(label, file, class)`. The class decides which IK target
 /// applies (see docs/BENCHMARKS.md).
-pub const IK_ROBOTS: [(&str, &str, IkClass); 4] = [
+pub const IK_ROBOTS: [(&str, &str, IkClass); 5] = [
     ("irb2400", "irb2400.yaml", IkClass::SphericalWrist),
     ("kr6r900_2", "kr6r900_2.yaml", IkClass::SphericalWrist),
     ("irb6640", "irb6640.yaml", IkClass::SphericalWrist),
     ("ur5", "ur5.yaml", IkClass::UrClass),
+    ("xarm6", "xarm6.yaml", IkClass::OffsetWrist),
 ];
 
 /// Which IK target a robot falls under.
@@ -67,6 +68,8 @@ pub enum IkClass {
     SphericalWrist,
     /// A UR-class arm: three parallel axes, no spherical wrist.
     UrClass,
+    /// A 6R arm whose last two axes meet away from the fourth (no closed form: a 1-D search).
+    OffsetWrist,
 }
 
 impl IkClass {
@@ -75,18 +78,37 @@ impl IkClass {
         match self {
             IkClass::SphericalWrist => "6R spherical wrist",
             IkClass::UrClass => "UR-class (3 parallel axes)",
+            IkClass::OffsetWrist => "offset-wrist 6R (1-D search)",
+        }
+    }
+
+    /// The median time target of the class's all-solution IK, in nanoseconds (issue 10 for
+    /// the offset wrist).
+    pub fn latency_target_ns(self) -> f64 {
+        match self {
+            IkClass::SphericalWrist | IkClass::UrClass => 1_500.0,
+            IkClass::OffsetWrist => 20_000.0,
+        }
+    }
+
+    /// How many times faster than the fastest all-solution peer the class is to be.
+    pub fn speedup_target(self) -> f64 {
+        match self {
+            IkClass::SphericalWrist | IkClass::UrClass => 2.0,
+            IkClass::OffsetWrist => 1.0,
         }
     }
 }
 
 /// The IK class kinc gave the generated type of an IK robot's label.
 pub fn kinc_ik_class(label: &str) -> &'static str {
-    use crate::generated::{Irb2400, Irb6640, Kr6r9002, Ur5};
+    use crate::generated::{Irb2400, Irb6640, Kr6r9002, Ur5, Xarm6};
     match label {
         "irb2400" => Irb2400::IK_CLASS,
         "kr6r900_2" => Kr6r9002::IK_CLASS,
         "irb6640" => Irb6640::IK_CLASS,
         "ur5" => Ur5::IK_CLASS,
+        "xarm6" => Xarm6::IK_CLASS,
         _ => "unknown",
     }
 }

@@ -2,7 +2,7 @@
 //! worthless. The generated code is the reference (it is itself tested against the evaluator
 //! in the tests crate; checked again here on the benchmark inputs).
 
-use kinc_bench::generated::{Irb2400, Irb6640, Kr6r9002, Panda, Planar3r, Ur5, Ur5e};
+use kinc_bench::generated::{Irb2400, Irb6640, Kr6r9002, Panda, Planar3r, Ur5, Ur5e, Xarm6};
 use kinc_bench::ik;
 use kinc_bench::k_peer::{self, KChain};
 use kinc_bench::opw_peer::{self, Opw};
@@ -120,15 +120,18 @@ fn k_ik_converges_to_the_poses_of_every_ik_robot() {
     check_k_ik::<Kr6r9002>("kr6r900_2", "kr6r900_2.yaml");
     check_k_ik::<Irb6640>("irb6640", "irb6640.yaml");
     check_k_ik::<Ur5>("ur5", "ur5.yaml");
+    check_k_ik::<Xarm6>("xarm6", "xarm6.yaml");
     assert_eq!(
         robots::IK_ROBOTS.len(),
-        4,
+        5,
         "a robot was added to the IK group: check it here"
     );
 }
 
+/// IK-Geo's FK equals the generated code on the benchmark inputs, so its IK is timed on the
+/// same robot; returns its IK accuracy over them.
 #[cfg(feature = "ik-geo")]
-fn check_ik_geo<R: Kinematics<6>>(label: &str, file: &str) {
+fn check_ik_geo<R: Kinematics<6>>(label: &str, file: &str) -> ik::IkAccuracy {
     let geo = kinc_bench::ikgeo_peer::IkGeo::for_robot(label).expect("an ik-geo robot");
     let chain = robots::chain(file);
     let configs = inputs::benchmark_configurations::<6>(&chain, label);
@@ -136,26 +139,38 @@ fn check_ik_geo<R: Kinematics<6>>(label: &str, file: &str) {
         let d = max_difference(&geo.fk_matrix(q), &R::fk_matrix(q));
         assert!(d < 1e-9, "{label}: ik-geo FK differs by {d:e} at {q:?}");
     }
-    let stats = ik::accuracy(&configs[..CHECKED], R::fk_matrix, |_, pose| {
+    ik::accuracy(&configs[..CHECKED], R::fk_matrix, |_, pose| {
         geo.exact_solutions(pose)
-    });
-    assert!(stats.max_position_error < 1e-6, "{label}: {stats:?}");
-    assert!(stats.max_rotation_error < 1e-6, "{label}: {stats:?}");
-    assert!(stats.recovered >= CHECKED * 95 / 100, "{label}: {stats:?}");
+    })
 }
 
 #[cfg(feature = "ik-geo")]
 #[test]
 fn ik_geo_fk_equals_generated_and_ik_reaches_the_poses() {
-    check_ik_geo::<Ur5>("ur5", "ur5.yaml");
-    check_ik_geo::<Irb6640>("irb6640", "irb6640.yaml");
+    for stats in [
+        check_ik_geo::<Ur5>("ur5", "ur5.yaml"),
+        check_ik_geo::<Irb6640>("irb6640", "irb6640.yaml"),
+    ] {
+        assert!(stats.max_position_error < 1e-6, "{stats:?}");
+        assert!(stats.max_rotation_error < 1e-6, "{stats:?}");
+        assert!(stats.recovered >= CHECKED * 95 / 100, "{stats:?}");
+    }
+    // ik-geo 0.1's 1-D search (`two_intersecting`) does not refine its zeros: on the xArm 6
+    // it flags nearly every solution least-squares (FK errors about 1e-5), so it reaches
+    // almost no pose exactly. Its FK is checked above; the report shows its accuracy.
+    let xarm6 = check_ik_geo::<Xarm6>("xarm6", "xarm6.yaml");
+    assert!(
+        xarm6.recovered < CHECKED / 10,
+        "ik-geo's search improved: {xarm6:?}"
+    );
 }
 
 /// kinc's own IK (the generated `ik_matrix`) on the IK robots: every solution reaches its
-/// pose and the source configuration of every pose is among them.
+/// pose and the source configuration of at least `recovered` of the poses is among them.
 fn check_kinc_ik<R: Kinematics<6>, S: AsRef<[[f64; 6]]>>(
     label: &str,
     file: &str,
+    recovered: usize,
     kinc_ik: impl Fn(&kinc_bench::Matrix4) -> S,
 ) {
     let chain = robots::chain(file);
@@ -165,15 +180,18 @@ fn check_kinc_ik<R: Kinematics<6>, S: AsRef<[[f64; 6]]>>(
     });
     assert!(stats.max_position_error < 1e-10, "{label}: {stats:?}");
     assert!(stats.max_rotation_error < 1e-10, "{label}: {stats:?}");
-    assert_eq!(stats.recovered, CHECKED, "{label}: {stats:?}");
+    assert!(stats.recovered >= recovered, "{label}: {stats:?}");
 }
 
 #[test]
 fn kinc_ik_reaches_the_poses() {
-    check_kinc_ik::<Irb2400, _>("irb2400", "irb2400.yaml", Irb2400::ik_matrix);
-    check_kinc_ik::<Kr6r9002, _>("kr6r900_2", "kr6r900_2.yaml", Kr6r9002::ik_matrix);
-    check_kinc_ik::<Irb6640, _>("irb6640", "irb6640.yaml", Irb6640::ik_matrix);
-    check_kinc_ik::<Ur5, _>("ur5", "ur5.yaml", Ur5::ik_matrix);
+    check_kinc_ik::<Irb2400, _>("irb2400", "irb2400.yaml", CHECKED, Irb2400::ik_matrix);
+    check_kinc_ik::<Kr6r9002, _>("kr6r900_2", "kr6r900_2.yaml", CHECKED, Kr6r9002::ik_matrix);
+    check_kinc_ik::<Irb6640, _>("irb6640", "irb6640.yaml", CHECKED, Irb6640::ik_matrix);
+    check_kinc_ik::<Ur5, _>("ur5", "ur5.yaml", CHECKED, Ur5::ik_matrix);
+    // The offset wrist's search misses a root now and then (issue 10: 254 of 256 here, 98.8
+    // to 99.8% in tests/it/search.rs): at least 99% of the source configurations.
+    check_kinc_ik::<Xarm6, _>("xarm6", "xarm6.yaml", CHECKED * 99 / 100, Xarm6::ik_matrix);
 }
 
 #[test]
@@ -186,4 +204,6 @@ fn ik_robots_have_closed_form_ik() {
     ] {
         assert_eq!(method, "closed-form", "{class}");
     }
+    // The offset wrist has no closed form: a complete 1-D search (issue 10).
+    assert_eq!(Xarm6::IK_METHOD, "search", "{}", Xarm6::IK_CLASS);
 }

@@ -459,7 +459,12 @@ fn report(
                 }),
         );
     }
-    for class in [IkClass::SphericalWrist, IkClass::UrClass] {
+    for class in [
+        IkClass::SphericalWrist,
+        IkClass::UrClass,
+        IkClass::OffsetWrist,
+    ] {
+        let (target, speedup_target) = (class.latency_target_ns(), class.speedup_target());
         let mut latency = Vec::new();
         let mut speedup = Vec::new();
         let mut all_latency = true;
@@ -470,7 +475,7 @@ fn report(
             match ours {
                 Some(t) => {
                     latency.push(format!("{label} {}", time(t)));
-                    all_latency &= t <= 1500.0;
+                    all_latency &= t <= target;
                 }
                 None => {
                     latency.push(format!("{label} —"));
@@ -480,13 +485,13 @@ fn report(
             match (ours, peer) {
                 (Some(t), Some((name, p))) => {
                     speedup.push(format!("{label}: {} vs `{name}` {}", ratio(p / t), time(p)));
-                    all_speedup &= p / t >= 2.0;
+                    all_speedup &= p / t >= speedup_target;
                 }
                 (None, Some((name, p))) => {
                     speedup.push(format!(
                         "{label}: fastest peer `{name}` {} (so kinc needs ≤ {})",
                         time(p),
-                        time((p / 2.0).min(1500.0))
+                        time((p / speedup_target).min(target))
                     ));
                     all_speedup = false;
                 }
@@ -507,14 +512,15 @@ fn report(
         };
         let _ = writeln!(
             md,
-            "| all-solution IK, {}: ≤ 1.5 µs median | {} | {}{suffix} |",
+            "| all-solution IK, {}: ≤ {} median | {} | {}{suffix} |",
             class.describe(),
+            time(target),
             latency.join("; "),
             verdict(all_latency)
         );
         let _ = writeln!(
             md,
-            "| all-solution IK, {}: ≥ 2× faster than the fastest all-solution peer | {} | {}{suffix} |",
+            "| all-solution IK, {}: ≥ {speedup_target}× as fast as the fastest all-solution peer | {} | {}{suffix} |",
             class.describe(),
             speedup.join("; "),
             verdict(all_speedup)
@@ -644,7 +650,7 @@ fn report(
             let stats = accuracy(run_info, label, solver);
             let applies = match solver {
                 OPW => kinc_bench::opw_peer::Opw::for_robot(label).is_some(),
-                IK_GEO => matches!(label, "ur5" | "irb6640"),
+                IK_GEO => matches!(label, "ur5" | "irb6640" | "xarm6"),
                 _ => true,
             };
             if !applies {
