@@ -560,9 +560,9 @@ fn compiled(chain: Chain, free: Option<&str>) -> Result<(CompiledChain, FreeSpec
     let policy = free_policy(policy)?;
     let index = joint_index(&chain, "--free", name)?;
     let label = chain.label();
-    let compiled = CompiledChain::with_free(chain, index).ok_or_else(|| {
+    let compiled = CompiledChain::with_free(chain, index).map_err(|e| {
         Failure::Usage(format!(
-            "--free: giving `{}` leaves no closed form for chain {label}",
+            "--free: `{}` cannot be given for chain {label}: {e}",
             name.trim()
         ))
     })?;

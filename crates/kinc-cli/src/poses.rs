@@ -24,19 +24,25 @@ pub fn parse(what: &str, text: &str) -> Result<Frame, Failure> {
             "{what}: every value must be finite"
         )));
     }
-    let q = Quaternion::new(qw, qx, qy, qz);
-    if q.norm() < 1e-9 {
+    // The norm of the quaternion scaled by its largest component first, so that no square
+    // overflows (a norm of 1e200 is a scaled unit quaternion, not infinity).
+    let largest = [qx, qy, qz, qw].iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    let scaled = Quaternion::new(qw, qx, qy, qz) / largest.max(f64::MIN_POSITIVE);
+    let norm = largest * scaled.norm();
+    if norm < 1e-9 {
         return Err(Failure::Usage(format!("{what}: the quaternion is zero")));
     }
-    if (q.norm() - 1.0).abs() > 1e-6 {
-        eprintln!(
-            "note: {what}: the quaternion has norm {:.6}; using it divided by its norm",
-            q.norm()
-        );
+    if (norm - 1.0).abs() > 1e-6 {
+        let shown = if norm < 1e6 {
+            format!("{norm:.6}")
+        } else {
+            format!("{norm:.3e}")
+        };
+        eprintln!("note: {what}: the quaternion has norm {shown}; using it divided by its norm");
     }
     let iso = Isometry3::from_parts(
         Translation3::new(x, y, z),
-        UnitQuaternion::from_quaternion(q),
+        UnitQuaternion::from_quaternion(scaled),
     );
     Ok(Frame::from_isometry(&iso))
 }

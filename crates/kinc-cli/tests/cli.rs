@@ -610,6 +610,38 @@ fn ik_requests_tool_base_limits_seed_and_free_policies() {
         args.extend(bad.iter().copied());
         kinc(&args).expect_code(2, &format!("{bad:?}"));
     }
+    // A quaternion scaled by 1e200 is the same rotation (its norm does not overflow).
+    let scaled = kinc(&[
+        "ik",
+        "robots/ur5e.yaml",
+        "--pose",
+        "0.4,0.2,0.3,1e200,0,0,0",
+    ]);
+    let plain = kinc(&["ik", "robots/ur5e.yaml", "--pose", "0.4,0.2,0.3,1,0,0,0"]);
+    let scaled = scaled.expect_code(0, "a quaternion of norm 1e200");
+    assert_eq!(
+        scaled.stdout(),
+        plain.expect_code(0, "a unit quaternion").stdout()
+    );
+    assert!(
+        scaled.stderr.contains("norm 1.000e200"),
+        "{}",
+        scaled.stderr
+    );
+    // Giving the elbow of an arm with a spherical shoulder and wrist leaves it redundant: an
+    // error saying so, not "no solution".
+    for robot in ["robots/iiwa14.yaml", "robots/iiwa7.yaml"] {
+        let elbow = kinc(&[
+            "ik",
+            robot,
+            "--pose",
+            "0.5,0.1,0.6,0,1,0,0",
+            "--free",
+            "iiwa_joint_4=0.3",
+        ]);
+        let elbow = elbow.expect_code(2, "--free at the elbow");
+        assert!(elbow.stderr.contains("still redundant"), "{}", elbow.stderr);
+    }
 }
 
 #[test]

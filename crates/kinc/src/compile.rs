@@ -24,7 +24,7 @@
 
 use crate::chain::{Chain, ChainError};
 use crate::ident::{self, TypeNameError, type_name};
-use crate::ik::{Analysis, Solver};
+use crate::ik::{Analysis, FreeJointError, Solver};
 use crate::model::Model;
 
 /// A chain and its IK analysis, computed once.
@@ -45,9 +45,9 @@ impl CompiledChain {
 
     /// A 7-DOF chain analysed with chain variable `free` given by the caller, when that leaves
     /// a closed form ([`Analysis::with_free`]).
-    pub fn with_free(chain: Chain, free: usize) -> Option<CompiledChain> {
+    pub fn with_free(chain: Chain, free: usize) -> Result<CompiledChain, FreeJointError> {
         let analysis = Analysis::with_free(&chain, free)?;
-        Some(CompiledChain { chain, analysis })
+        Ok(CompiledChain { chain, analysis })
     }
 
     /// The plan interpreter (or numeric solver) for this chain: the oracle generated IK is

@@ -72,6 +72,52 @@ pub struct Analysis {
     pub reason: Option<String>,
 }
 
+/// Why a joint of a 7-DOF chain cannot be the one the caller gives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FreeJointError {
+    /// The chain is not seven joints, the first six of its kind revolute or prismatic.
+    NotSevenRevolute,
+    /// The six joints left keep a self-motion and reach only part of the poses: giving this
+    /// joint does not resolve the redundancy (the elbow of an arm whose shoulder and wrist
+    /// are both spherical fixes the shoulder–wrist distance, and the arm still turns about
+    /// that line).
+    Redundant,
+    /// The six joints left have no closed form kinc knows.
+    NoClosedForm,
+}
+
+impl std::fmt::Display for FreeJointError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            FreeJointError::NotSevenRevolute => "only a 7-DOF chain has a free joint",
+            FreeJointError::Redundant => {
+                "the six joints left are still redundant (their Jacobian is singular at every configuration): give another joint"
+            }
+            FreeJointError::NoClosedForm => "the six joints left have no closed form",
+        })
+    }
+}
+
+impl std::error::Error for FreeJointError {}
+
+/// Configurations at which [`remainder_is_redundant`] looks for full rank.
+const RANK_PROBES: u64 = 4;
+
+/// Whether the six joints a 7-DOF `chain` keeps with joint variable `free` given are
+/// redundant everywhere: their 6×6 Jacobian is singular (smallest over largest singular value
+/// below 1e-9) at every one of a few seeded random configurations, which for a mechanism
+/// means at all of them.
+fn remainder_is_redundant(chain: &Chain, free: usize) -> bool {
+    (0..RANK_PROBES).all(|seed| {
+        let mut random = crate::sample::SplitMix64::new(0x5eed + seed);
+        let q = crate::sample::random_configuration(chain, &mut random);
+        let j = crate::eval::jacobian(chain, &q).remove_column(free);
+        let sigma = j.singular_values();
+        let (lo, hi) = (sigma.min(), sigma.max());
+        !(lo > 1e-9 * hi)
+    })
+}
+
 impl Analysis {
     /// Analyses `chain`.
     pub fn of(chain: &Chain) -> Analysis {
@@ -102,6 +148,9 @@ impl Analysis {
             }),
             7 => {
                 for free in [2, 6, 0, 4, 1, 3, 5] {
+                    if remainder_is_redundant(chain, free) {
+                        continue;
+                    }
                     if let Some(analysis) = six(chain, &zero, Some(free)) {
                         return analysis;
                     }
@@ -133,12 +182,16 @@ impl Analysis {
     }
 
     /// The analysis of a 7-DOF chain with chain variable `free` given by the caller, when that
-    /// leaves a closed form.
-    pub fn with_free(chain: &Chain, free: usize) -> Option<Analysis> {
-        let zero = ZeroPose::of(chain).ok()?;
-        (zero.len() == 7 && free < 7)
-            .then(|| six(chain, &zero, Some(free)))
-            .flatten()
+    /// leaves a closed form for a general pose.
+    pub fn with_free(chain: &Chain, free: usize) -> Result<Analysis, FreeJointError> {
+        let zero = ZeroPose::of(chain).map_err(|_| FreeJointError::NotSevenRevolute)?;
+        if zero.len() != 7 || free >= 7 {
+            return Err(FreeJointError::NotSevenRevolute);
+        }
+        if remainder_is_redundant(chain, free) {
+            return Err(FreeJointError::Redundant);
+        }
+        six(chain, &zero, Some(free)).ok_or(FreeJointError::NoClosedForm)
     }
 
     /// A numeric analysis for a chain no class fits, with the relations between its

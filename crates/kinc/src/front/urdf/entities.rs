@@ -129,7 +129,12 @@ fn expanded_size<'t>(
 fn references(text: &str) -> impl Iterator<Item = &str> {
     text.match_indices('&').filter_map(move |(at, _)| {
         let rest = &text[at + 1..];
-        let window = &rest[..rest.len().min(MAX_NAME)];
+        // At most MAX_NAME bytes, cut back to a character boundary.
+        let mut cut = rest.len().min(MAX_NAME);
+        while !rest.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        let window = &rest[..cut];
         let end = window.find(';')?;
         let name = &window[..end];
         (!name.is_empty() && !name.starts_with('#')).then_some(name)
