@@ -114,7 +114,7 @@ fn remainder_is_redundant(chain: &Chain, free: usize) -> bool {
         let j = crate::eval::jacobian(chain, &q).remove_column(free);
         let sigma = j.singular_values();
         let (lo, hi) = (sigma.min(), sigma.max());
-        !(lo > 1e-9 * hi)
+        lo.is_nan() || lo <= 1e-9 * hi
     })
 }
 
