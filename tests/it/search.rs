@@ -32,9 +32,11 @@ const ARMS: &[(&str, &str, &str, &str)] = &[
 /// Random configurations per arm (the interpreter refines on the evaluator, slow in debug).
 const ROUND_TRIPS: usize = 1_000;
 /// Required fraction of poses whose source configuration is among the solutions. The goal
-/// is 0.999; measured over 1000 configurations: CRX-10iA 0.998, xMate CR7 0.996, xArm 6 0.989
-/// (the grid scan misses close root pairs and roots at a branch's domain boundary).
-const RECOVERY: f64 = 0.985;
+/// is 0.999; measured over 1000 configurations: CRX-10iA 0.999, xArm 6 URDF 0.999, xMate
+/// CR7 0.997, xArm 6 (robots/) 0.996 (up from 0.998, 0.995, 0.996 and 0.989 before the
+/// scan looked for root pairs near domain boundaries and for domain islands between grid
+/// points; the misses left are near the xArm's elbow singularity).
+const RECOVERY: f64 = 0.993;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 /// A solution matches the source configuration within this (rad).

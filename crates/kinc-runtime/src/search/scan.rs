@@ -18,6 +18,22 @@ const WIDTH: f64 = 1e-12;
 /// refinement on the exact model decides.
 const TANGENT: f64 = 1e-7;
 
+/// A margin peak outside a branch's domain higher than minus this is searched for an island
+/// of the domain between grid points.
+const ISLAND: f64 = 1e-2;
+
+/// Samples between a located domain boundary and the inside grid point next to it.
+const BOUNDARY_SAMPLES: usize = 8;
+
+/// Steps looking for the bottom of a dip of `|error|` between grid points.
+const DIP_STEPS: usize = 40;
+
+/// Bracket width at which the search for a dip's bottom stops (rad).
+const DIP_WIDTH: f64 = 1e-10;
+
+/// The golden section's smaller part, `(3 − √5) / 2`.
+const GOLDEN: f64 = 0.381_966_011_250_105_1;
+
 /// Bisection steps locating the boundary of a branch's domain.
 const BOUNDARY_STEPS: usize = 40;
 
@@ -54,21 +70,20 @@ where
                     } else {
                         let prev = grid[(k + SAMPLES - 1) % SAMPLES][b];
                         if prev.margin >= 0.0 && dips(prev.error, u.error, v.error) {
-                            tangent(
-                                f,
-                                b,
-                                lo - step,
-                                lo,
-                                hi,
-                                [prev.error, u.error, v.error],
-                                found,
-                            );
+                            let e = [prev.error, u.error, v.error];
+                            tangent(f, b, [lo - step, lo, hi], e, found);
                         }
                     }
                 }
                 (true, false) => boundary(f, b, lo, hi, u.error, found),
                 (false, true) => boundary(f, b, hi, lo, v.error, found),
-                (false, false) => {}
+                (false, false) => {
+                    let prev = grid[(k + SAMPLES - 1) % SAMPLES][b];
+                    let m = [prev.margin, u.margin, v.margin];
+                    if m[1] > -ISLAND && m[1] > m[0] && m[1] >= m[2] {
+                        island(f, b, [lo - step, lo, hi], m, found);
+                    }
+                }
             }
         }
     }
@@ -122,7 +137,7 @@ where
 }
 
 /// Between a sample `inside` a branch's domain and one outside: locate the boundary, and
-/// bracket a root between `inside` and it.
+/// bracket every root between `inside` and it.
 fn boundary<F>(
     f: &F,
     b: usize,
@@ -166,40 +181,170 @@ fn boundary<F>(
             side = -1;
         }
     }
-    if crosses(e, edge.error) {
-        found(illinois(f, b, inside, a, e, edge.error), b, false);
-    } else if edge.error.abs() <= TANGENT {
+    // Near the boundary a branch varies like the square root of the distance to it, and can
+    // cross zero twice between the boundary and the inside sample: sample evenly in that
+    // root (densely near the boundary) and bracket every sign change.
+    let mut previous = (a, edge.error);
+    let mut crossed = false;
+    for k in 1..=BOUNDARY_SAMPLES {
+        let s = k as f64 / BOUNDARY_SAMPLES as f64;
+        let t = a + (inside - a) * s * s;
+        let value = if k == BOUNDARY_SAMPLES {
+            Value {
+                error: e,
+                margin: 0.0,
+            }
+        } else {
+            f(t)[b]
+        };
+        if value.margin < 0.0 {
+            continue;
+        }
+        if crosses(previous.1, value.error) {
+            found(
+                illinois(f, b, previous.0, t, previous.1, value.error),
+                b,
+                false,
+            );
+            crossed = true;
+        }
+        previous = (t, value.error);
+    }
+    if !crossed && edge.error.abs() <= TANGENT {
         found(a, b, true);
     }
 }
 
-/// Near a same-signed dip of `|e|` at the middle of `t0 < t1 < t2`: probe the parabola's
-/// vertex; a sign change there brackets two roots, a tiny value is a double root.
-fn tangent<F>(
+/// A point probed by [`descend`]: its search angle, value and key.
+#[derive(Clone, Copy)]
+struct Probe {
+    t: f64,
+    value: Value,
+    key: f64,
+}
+
+/// Looks for the lowest `key` over the bracket `points` (its middle point below both ends),
+/// by the parabola's vertex first and then by golden-section steps on the side the lowest
+/// point lies, until `stop` holds at a probe (returned with `true`) or the bracket is
+/// narrower than [`DIP_WIDTH`] (the lowest point returned with `false`). A key of `None`
+/// ends the search with nothing.
+fn descend<F>(
     f: &F,
     b: usize,
-    t0: f64,
-    t1: f64,
-    t2: f64,
-    e: [f64; 3],
+    points: [Probe; 3],
+    key: impl Fn(&Value) -> Option<f64>,
+    stop: impl Fn(&Value) -> bool,
+) -> Option<(Probe, bool)>
+where
+    F: Fn(f64) -> [Value; BRANCHES],
+{
+    let [mut a, mut m, mut z] = points;
+    let curvature = a.key - 2.0 * m.key + z.key;
+    let mut probe = if curvature > 0.0 {
+        m.t + 0.5 * (m.t - a.t) * (a.key - z.key) / curvature
+    } else {
+        f64::NAN
+    };
+    for _ in 0..DIP_STEPS {
+        if !(probe > a.t && probe < z.t && probe != m.t) {
+            // Golden section of the larger part.
+            probe = if m.t - a.t > z.t - m.t {
+                m.t - GOLDEN * (m.t - a.t)
+            } else {
+                m.t + GOLDEN * (z.t - m.t)
+            };
+        }
+        let value = f(probe)[b];
+        let point = Probe {
+            t: probe,
+            value,
+            key: key(&value)?,
+        };
+        if stop(&value) {
+            return Some((point, true));
+        }
+        if point.key < m.key {
+            // A new lowest point: the bracket closes on it.
+            if probe < m.t {
+                z = m;
+            } else {
+                a = m;
+            }
+            m = point;
+        } else if probe < m.t {
+            a = point;
+        } else {
+            z = point;
+        }
+        if z.t - a.t <= DIP_WIDTH {
+            break;
+        }
+        probe = f64::NAN;
+    }
+    Some((m, false))
+}
+
+/// Near a same-signed dip of `|e|` at the middle of `t0 < t1 < t2`: look for the dip's
+/// bottom ([`descend`]). A sign change there brackets two roots; a bottom this close to zero
+/// is a double root.
+fn tangent<F>(f: &F, b: usize, t: [f64; 3], e: [f64; 3], found: &mut impl FnMut(f64, usize, bool))
+where
+    F: Fn(f64) -> [Value; BRANCHES],
+{
+    let side = if e[1] < 0.0 { -1.0 } else { 1.0 };
+    let points = core::array::from_fn(|i| Probe {
+        t: t[i],
+        value: Value {
+            error: e[i],
+            margin: 0.0,
+        },
+        key: side * e[i],
+    });
+    let inside = |v: &Value| (v.margin >= 0.0).then_some(side * v.error);
+    let Some((bottom, crossed)) = descend(f, b, points, inside, |v| crosses(v.error, e[1])) else {
+        return;
+    };
+    if crossed {
+        found(
+            illinois(f, b, t[0], bottom.t, e[0], bottom.value.error),
+            b,
+            false,
+        );
+        found(
+            illinois(f, b, bottom.t, t[2], bottom.value.error, e[2]),
+            b,
+            false,
+        );
+    } else if bottom.value.error.abs() <= TANGENT {
+        found(bottom.t, b, true);
+    }
+}
+
+/// Outside a branch's domain at three grid points `t0 < t1 < t2`, its margin highest (and
+/// close to zero) in the middle: the domain may be an island narrower than a grid step. Look
+/// for a point inside it ([`descend`] on the negated margin), and bracket the roots between
+/// it and the island's two boundaries.
+fn island<F>(
+    f: &F,
+    b: usize,
+    t: [f64; 3],
+    margins: [f64; 3],
     found: &mut impl FnMut(f64, usize, bool),
 ) where
     F: Fn(f64) -> [Value; BRANCHES],
 {
-    let h = t1 - t0;
-    let curvature = e[0] - 2.0 * e[1] + e[2];
-    if curvature == 0.0 || (curvature > 0.0) != (e[1] > 0.0) {
+    let points = core::array::from_fn(|i| Probe {
+        t: t[i],
+        value: Value {
+            error: 0.0,
+            margin: margins[i],
+        },
+        key: -margins[i],
+    });
+    let Some((inside, true)) = descend(f, b, points, |v| Some(-v.margin), |v| v.margin >= 0.0)
+    else {
         return;
-    }
-    let vertex = (t1 + 0.5 * h * (e[0] - e[2]) / curvature).clamp(t0, t2);
-    let v = f(vertex)[b];
-    if v.margin < 0.0 {
-        return;
-    }
-    if crosses(v.error, e[1]) {
-        found(illinois(f, b, t0, vertex, e[0], v.error), b, false);
-        found(illinois(f, b, vertex, t2, v.error, e[2]), b, false);
-    } else if v.error.abs() <= TANGENT {
-        found(vertex, b, true);
-    }
+    };
+    boundary(f, b, inside.t, t[0], inside.value.error, found);
+    boundary(f, b, inside.t, t[2], inside.value.error, found);
 }
