@@ -50,12 +50,13 @@ pub fn lines(text: &str) -> Cow<'_, str> {
 }
 
 /// Source text for an excerpt under a diagnostic: each unsafe character other than the line
-/// breaks and tabs replaced by `?` characters (or `U+FFFD`) of the same length in bytes, so
-/// that byte spans into the original text still point at the same characters.
+/// breaks and tabs replaced by one character of the same length in bytes (`?`, `¿` or
+/// `U+FFFD`), so that byte spans and columns into the original text still point at the same
+/// characters.
 ///
 /// ```
-/// let shown = kinc::escape::excerpt("name: \"a\u{1b}b\u{202e}c\"\n");
-/// assert_eq!(shown, "name: \"a?b\u{fffd}c\"\n");
+/// let shown = kinc::escape::excerpt("name: \"a\u{1b}b\u{93}c\u{202e}d\"\n");
+/// assert_eq!(shown, "name: \"a?b¿c\u{fffd}d\"\n");
 /// ```
 pub fn excerpt(text: &str) -> Cow<'_, str> {
     if !text.chars().any(|c| is_unsafe(c) && !is_layout(c)) {
@@ -65,10 +66,14 @@ pub fn excerpt(text: &str) -> Cow<'_, str> {
     for c in text.chars() {
         if !is_unsafe(c) || is_layout(c) {
             out.push(c);
-        } else if c.len_utf8() == 3 {
-            out.push('\u{fffd}');
         } else {
-            out.extend(std::iter::repeat_n('?', c.len_utf8()));
+            // One character of the same length in bytes, so that byte spans and columns
+            // both still agree with the original text.
+            out.push(match c.len_utf8() {
+                1 => '?',
+                2 => '\u{bf}',
+                _ => '\u{fffd}',
+            });
         }
     }
     Cow::Owned(out)

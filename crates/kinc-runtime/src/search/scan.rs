@@ -22,6 +22,9 @@ const TANGENT: f64 = 1e-7;
 /// of the domain between grid points.
 const ISLAND: f64 = 1e-2;
 
+/// A margin peak this close to zero is an island shrunk to a point.
+const TOUCH: f64 = 1e-9;
+
 /// Samples between a located domain boundary and the inside grid point next to it.
 const BOUNDARY_SAMPLES: usize = 8;
 
@@ -341,10 +344,16 @@ fn island<F>(
         },
         key: -margins[i],
     });
-    let Some((inside, true)) = descend(f, b, points, |v| Some(-v.margin), |v| v.margin >= 0.0)
-    else {
-        return;
-    };
-    boundary(f, b, inside.t, t[0], inside.value.error, found);
-    boundary(f, b, inside.t, t[2], inside.value.error, found);
+    match descend(f, b, points, |v| Some(-v.margin), |v| v.margin >= 0.0) {
+        Some((inside, true)) => {
+            boundary(f, b, inside.t, t[0], inside.value.error, found);
+            boundary(f, b, inside.t, t[2], inside.value.error, found);
+        }
+        // An island that shrinks to a point (the elbow exactly at full stretch): a root there
+        // is a double one, and refinement on the exact model decides.
+        Some((peak, false)) if peak.value.margin > -TOUCH && peak.value.error.abs() <= TANGENT => {
+            found(peak.t, b, true);
+        }
+        _ => {}
+    }
 }

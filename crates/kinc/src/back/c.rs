@@ -54,7 +54,7 @@ pub struct CFiles {
 /// Generates the C header and source for `chains` of `model`, read from `source` (shown in
 /// the headers).
 pub fn generate(model: &Model, source: &str, chains: &[NamedChain]) -> CFiles {
-    let stem = snake_case(&crate::ident::type_name(model.name()));
+    let stem = file_stem(model.name());
     let guard = format!("KINC_{}_H", stem.to_ascii_uppercase());
     let banner = format!(
         "{}{}",
@@ -443,6 +443,26 @@ fn comment(text: &str) -> String {
     format!("// {text}\n")
 }
 
+/// A file stem (and header-guard word) for a robot name: ASCII letters and digits kept
+/// (lowercase), anything else `_`, and `robot_` in front when that does not start with a
+/// letter: `planar_2r` stays, `UR5e arm` becomes `ur5e_arm`.
+fn file_stem(name: &str) -> String {
+    let mut stem: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if !stem.starts_with(|c: char| c.is_ascii_lowercase()) {
+        stem.insert_str(0, "robot_");
+    }
+    stem
+}
+
 /// `snake_case` of an UpperCamelCase identifier, in ASCII: `Ur5e` → `ur5e`, `Kr6R900` →
 /// `kr6_r900`; characters other than ASCII letters and digits become `_`.
 fn snake_case(name: &str) -> String {
@@ -476,6 +496,8 @@ mod tests {
         assert_eq!(snake_case("Kr6R900"), "kr6_r900");
         assert_eq!(snake_case("LeftEyeCamera"), "left_eye_camera");
         assert_eq!(snake_case("Ärm"), "robot__rm");
+        assert_eq!(file_stem("UR5e arm"), "ur5e_arm");
+        assert_eq!(file_stem("6dof\narm"), "robot_6dof_arm");
         assert_eq!(
             string("a\"b\\c??/d\né"),
             "\"a\\\"b\\\\c\\?\\?/d\\012\\303\\251\""
