@@ -42,10 +42,9 @@ impl Timings {
                     stack.push(path);
                 } else if path.file_name().is_some_and(|n| n == "benchmark.json")
                     && dir.file_name().is_some_and(|n| n == "new")
+                    && let Some((key, median)) = read_benchmark(&dir)
                 {
-                    if let Some((key, median)) = read_benchmark(&dir) {
-                        timings.0.insert(key, median);
-                    }
+                    timings.0.insert(key, median);
                 }
             }
         }
@@ -770,7 +769,7 @@ const PEERS: &str = r#"## The peers and how they are set up
 Every peer is checked against kinc before it is timed (`cargo test -p kinc-bench`,
 `benches/tests/peers.rs`): on 256 of the benchmark configurations per robot, its FK (and for
 `k` its Jacobian) must equal the generated code's to 1e-12 (`k`) or 1e-9 (the IK peers), and
-the IK peers' solutions must reach their poses.
+the IK peers' solutions must reach their poses (except IK-Geo's search on the xArm 6, below).
 
 * **`k` 0.32** (`benches/src/k_peer.rs`). The `k::SerialChain` is built node by node from
   kinc's chain: each moving segment becomes a `k::NodeBuilder` node whose origin is the
@@ -790,7 +789,12 @@ the IK peers' solutions must reach their poses.
   vectors between consecutive joint origins, in the base frame), not the crate's own
   hard-coded UR5 and IRB 6640, whose numbers differ from ours; the tool's rotation at q = 0 is
   taken off each target before timing. Solver families: `three_parallel_two_intersecting`
-  (UR5), `spherical_two_parallel` (IRB 6640). It depends on the `nlopt` crate, which builds its
+  (UR5), `spherical_two_parallel` (IRB 6640), and the 1-D search `two_intersecting` (xArm 6:
+  its axes 1-2 and 4-5 meet, so IK-Geo gets the chain taken backwards, with the points of its
+  axes 5 and 6 at their common point; targets are inverted and solutions reversed). That
+  search does not refine its zeros: its solutions are about 1e-5 off and flagged least-squares,
+  so it reaches almost no pose exactly (the table's "poses with none"); its time is still the
+  time of one all-solution call. It depends on the `nlopt` crate, which builds its
   bundled NLopt 2.7.1 with cmake and a C compiler, so it is behind a feature. To enable it:
 
   ```sh
@@ -819,6 +823,9 @@ To add a robot: compile it in `benches/build.rs`, list it in `robots::IK_ROBOTS`
 class, and add its `ik_robot` line; the report picks up the new rows and targets by itself.
 "#;
 
+/// Where the hand-written Python section of docs/BENCHMARKS.md starts.
+const PYTHON_SECTION: &str = "\n## Python\n";
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let skip_compile = args.iter().any(|a| a == "--skip-compile-time");
@@ -841,7 +848,14 @@ fn main() {
     eprintln!("report: {} medians read", timings.0.len());
     let generation = generation();
     let compile = compile_time(skip_compile);
-    let text = report(&timings, &run_info, &generation, compile.as_ref());
+    let mut text = report(&timings, &run_info, &generation, compile.as_ref());
+    // The Python section is written from `python/bench.py`, not from this run: carried over
+    // from the file being replaced.
+    let previous = std::fs::read_to_string(&out).unwrap_or_default();
+    if let Some(at) = previous.find(PYTHON_SECTION) {
+        text.push('\n');
+        text.push_str(&previous[at + 1..]);
+    }
     let written = out
         .parent()
         .map_or(Ok(()), std::fs::create_dir_all)
