@@ -69,20 +69,7 @@ fn main() {
 
 fn module_name(file: &Path) -> String {
     let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("robot");
-    let mut name: String = stem
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if name.starts_with(|c: char| c.is_ascii_digit()) {
-        name.insert_str(0, "r_");
-    }
-    name
+    kinc::ident::snake_word(stem)
 }
 
 fn collect(dir: &Path, out: &mut Vec<PathBuf>) {

@@ -973,26 +973,20 @@ fn generate_lang_c_writes_a_header_and_a_source_into_a_folder() {
         "{header}"
     );
     assert!(source.contains("#include \"ur5e.h\""), "{source}");
-    kinc(&[
-        "generate",
-        "--lang",
-        "c",
-        "robots/ur5e.yaml",
-        "-o",
-        out,
-        "--check",
-    ])
-    .expect_code(0, "--check of fresh C files");
+    let check = || {
+        kinc(&[
+            "generate",
+            "--lang",
+            "c",
+            "robots/ur5e.yaml",
+            "-o",
+            out,
+            "--check",
+        ])
+    };
+    check().expect_code(0, "--check of fresh C files");
     std::fs::write(dir.join("ur5e.c"), source.replace("ur5e_fk(", "old_fk(")).expect("edit");
-    let stale = kinc(&[
-        "generate",
-        "--lang",
-        "c",
-        "robots/ur5e.yaml",
-        "-o",
-        out,
-        "--check",
-    ]);
+    let stale = check();
     let stale = stale.expect_code(1, "--check of a stale C file");
     assert!(
         stale.stdout().contains("+void ur5e_fk("),

@@ -63,8 +63,16 @@ pub enum Node {
 pub enum Step {
     /// The bound values from here on belong to this joint block (a place for a comment).
     Block(u32),
-    /// The sine and cosine of angle slot `a`, as far as the outputs read them.
-    Trig(u32),
+    /// The sine and cosine of angle `slot`: the live `Sin` and `Cos` nodes (each `None`
+    /// when the outputs do not read it).
+    Trig {
+        /// The angle slot ([`Dag::angle`]).
+        slot: u32,
+        /// Its live sine node.
+        sin: Option<Id>,
+        /// Its live cosine node.
+        cos: Option<Id>,
+    },
     /// A temporary for this node.
     Bind(Id),
 }
@@ -350,7 +358,8 @@ impl Dag {
     /// let twice = dag.add(s, s);
     /// let product = dag.mul(twice, c);
     /// let steps = dag.schedule(&[product, twice], 16);
-    /// assert_eq!(steps, [Step::Block(0), Step::Trig(0), Step::Bind(twice)]);
+    /// let trig = Step::Trig { slot: 0, sin: Some(s), cos: Some(c) };
+    /// assert_eq!(steps, [Step::Block(0), trig, Step::Bind(twice)]);
     /// ```
     pub fn schedule(&self, outputs: &[Id], max_inline_depth: usize) -> Vec<Step> {
         let live = self.live(outputs);
@@ -377,7 +386,13 @@ impl Dag {
             let step = match node {
                 Node::Sin(slot) | Node::Cos(slot) if !trig_done.contains(&slot) => {
                     trig_done.push(slot);
-                    Some(Step::Trig(slot))
+                    let live_node =
+                        |node| self.index.get(&node).copied().filter(|&n| live[n as usize]);
+                    Some(Step::Trig {
+                        slot,
+                        sin: live_node(Node::Sin(slot)),
+                        cos: live_node(Node::Cos(slot)),
+                    })
                 }
                 Node::Add(..) | Node::Sub(..) | Node::Mul(..) | Node::Neg(..)
                     if uses[id as usize] > 1 || nested > max_inline_depth =>

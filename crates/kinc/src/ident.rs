@@ -193,6 +193,32 @@ pub fn type_name(text: &str) -> String {
     out
 }
 
+/// A lowercase ASCII word for any text, for file stems, module names and C identifiers: ASCII
+/// letters and digits kept (lowercased), anything else `_`, and `robot_` in front when the
+/// result does not start with a letter.
+///
+/// ```
+/// assert_eq!(kinc::ident::snake_word("planar_2r"), "planar_2r");
+/// assert_eq!(kinc::ident::snake_word("UR5e arm"), "ur5e_arm");
+/// assert_eq!(kinc::ident::snake_word("6dof\narm"), "robot_6dof_arm");
+/// ```
+pub fn snake_word(text: &str) -> String {
+    let mut word: String = text
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if !word.starts_with(|c: char| c.is_ascii_lowercase()) {
+        word.insert_str(0, "robot_");
+    }
+    word
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -54,7 +54,7 @@ pub struct CFiles {
 /// Generates the C header and source for `chains` of `model`, read from `source` (shown in
 /// the headers).
 pub fn generate(model: &Model, source: &str, chains: &[NamedChain]) -> CFiles {
-    let stem = file_stem(model.name());
+    let stem = crate::ident::snake_word(model.name());
     let guard = format!("KINC_{}_H", stem.to_ascii_uppercase());
     let banner = format!(
         "{}{}",
@@ -259,7 +259,6 @@ fn function(
     outputs: &[(usize, Option<Id>)],
 ) -> String {
     let ids: Vec<Id> = outputs.iter().filter_map(|&(_, id)| id).collect();
-    let live = dag.live(&ids);
     let mut emitter = Emitter {
         dag,
         names: HashMap::new(),
@@ -275,7 +274,7 @@ fn function(
                     statements.push_str(&comment(label));
                 }
             }
-            Step::Trig(slot) => emitter.trig(slot, &live, &mut statements),
+            Step::Trig { slot, sin, cos } => emitter.trig(slot, [sin, cos], &mut statements),
             Step::Bind(id) => {
                 temporaries += 1;
                 let value = emitter.expression(id);
@@ -315,7 +314,7 @@ struct Emitter<'a> {
 
 impl Emitter<'_> {
     /// `const double sK = sin(angle);` and (or) `cK = cos(angle)`, as far as they are read.
-    fn trig(&mut self, slot: u32, live: &[bool], out: &mut String) {
+    fn trig(&mut self, slot: u32, nodes: [Option<Id>; 2], out: &mut String) {
         let angle = self.dag.angles()[slot as usize];
         let plain = angle.scale == 1.0 && angle.offset == 0.0;
         let suffix = if plain {
@@ -331,13 +330,10 @@ impl Emitter<'_> {
             (false, true) => format!("{} * {q}", number(angle.scale)),
             (false, false) => format!("{} * {q} + {}", number(angle.scale), number(angle.offset)),
         };
-        let find = |want: fn(u32) -> Node| {
-            (0..self.dag.len() as Id)
-                .find(|&id| live[id as usize] && self.dag.node(id) == want(slot))
-        };
+        let [sin, cos] = nodes;
         for (id, function, name) in [
-            (find(Node::Sin), "sin", format!("s{suffix}")),
-            (find(Node::Cos), "cos", format!("c{suffix}")),
+            (sin, "sin", format!("s{suffix}")),
+            (cos, "cos", format!("c{suffix}")),
         ] {
             if let Some(id) = id {
                 let _ = writeln!(out, "    const double {name} = {function}({argument});");
@@ -346,18 +342,12 @@ impl Emitter<'_> {
         }
     }
 
-    /// Operator precedence: sums 1, products 2, negation 3, atoms 4.
+    /// Operator precedence ([`super::precedence`]); a bound node is an atom.
     fn precedence(&self, id: Id) -> u8 {
         if self.names.contains_key(&id) {
             return 4;
         }
-        match self.dag.node(id) {
-            Node::Add(..) | Node::Sub(..) => 1,
-            Node::Mul(..) => 2,
-            Node::Neg(_) => 3,
-            Node::Const(bits) if f64::from_bits(bits).is_sign_negative() => 3,
-            _ => 4,
-        }
+        super::precedence(self.dag.node(id))
     }
 
     /// The expression of `id`, parenthesised so that C evaluates it in the DAG's order (C
@@ -443,26 +433,6 @@ fn comment(text: &str) -> String {
     format!("// {text}\n")
 }
 
-/// A file stem (and header-guard word) for a robot name: ASCII letters and digits kept
-/// (lowercase), anything else `_`, and `robot_` in front when that does not start with a
-/// letter: `planar_2r` stays, `UR5e arm` becomes `ur5e_arm`.
-fn file_stem(name: &str) -> String {
-    let mut stem: String = name
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    if !stem.starts_with(|c: char| c.is_ascii_lowercase()) {
-        stem.insert_str(0, "robot_");
-    }
-    stem
-}
-
 /// `snake_case` of an UpperCamelCase identifier, in ASCII: `Ur5e` → `ur5e`, `Kr6R900` →
 /// `kr6_r900`; characters other than ASCII letters and digits become `_`.
 fn snake_case(name: &str) -> String {
@@ -496,8 +466,6 @@ mod tests {
         assert_eq!(snake_case("Kr6R900"), "kr6_r900");
         assert_eq!(snake_case("LeftEyeCamera"), "left_eye_camera");
         assert_eq!(snake_case("Ärm"), "robot__rm");
-        assert_eq!(file_stem("UR5e arm"), "ur5e_arm");
-        assert_eq!(file_stem("6dof\narm"), "robot_6dof_arm");
         assert_eq!(
             string("a\"b\\c??/d\né"),
             "\"a\\\"b\\\\c\\?\\?/d\\012\\303\\251\""

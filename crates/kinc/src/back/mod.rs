@@ -8,6 +8,7 @@ pub mod c;
 pub mod rust;
 
 use crate::chain::{Chain, MotionKind};
+use crate::expr::Node;
 
 /// The deepest an inlined expression nests in generated straight-line code before it is bound
 /// to a temporary (see [`crate::expr::Dag::schedule`]).
@@ -64,4 +65,16 @@ fn axis_name(axis: &nalgebra::Vector3<f64>) -> String {
         }
     }
     format!("[{}, {}, {}]", axis.x, axis.y, axis.z)
+}
+
+/// The operator precedence of a DAG node as both back-ends print it: sums 1, products 2,
+/// negations (and negative constants) 3, atoms 4.
+pub(crate) fn precedence(node: Node) -> u8 {
+    match node {
+        Node::Add(..) | Node::Sub(..) => 1,
+        Node::Mul(..) => 2,
+        Node::Neg(_) => 3,
+        Node::Const(bits) if f64::from_bits(bits).is_sign_negative() => 3,
+        _ => 4,
+    }
 }

@@ -75,8 +75,8 @@ pub struct Analysis {
 /// Why a joint of a 7-DOF chain cannot be the one the caller gives.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum FreeJointError {
-    /// The chain is not seven joints, the first six of its kind revolute or prismatic.
-    NotSevenRevolute,
+    /// The chain does not have seven joint variables (or has none kinc can place).
+    NotSevenJoints,
     /// The six joints left keep a self-motion and reach only part of the poses: giving this
     /// joint does not resolve the redundancy (the elbow of an arm whose shoulder and wrist
     /// are both spherical fixes the shoulder–wrist distance, and the arm still turns about
@@ -89,7 +89,7 @@ pub enum FreeJointError {
 impl std::fmt::Display for FreeJointError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
-            FreeJointError::NotSevenRevolute => "only a 7-DOF chain has a free joint",
+            FreeJointError::NotSevenJoints => "only a 7-DOF chain has a free joint",
             FreeJointError::Redundant => {
                 "the six joints left are still redundant (their Jacobian is singular at every configuration): give another joint"
             }
@@ -184,9 +184,9 @@ impl Analysis {
     /// The analysis of a 7-DOF chain with chain variable `free` given by the caller, when that
     /// leaves a closed form for a general pose.
     pub fn with_free(chain: &Chain, free: usize) -> Result<Analysis, FreeJointError> {
-        let zero = ZeroPose::of(chain).map_err(|_| FreeJointError::NotSevenRevolute)?;
+        let zero = ZeroPose::of(chain).map_err(|_| FreeJointError::NotSevenJoints)?;
         if zero.len() != 7 || free >= 7 {
-            return Err(FreeJointError::NotSevenRevolute);
+            return Err(FreeJointError::NotSevenJoints);
         }
         if remainder_is_redundant(chain, free) {
             return Err(FreeJointError::Redundant);

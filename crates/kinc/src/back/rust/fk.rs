@@ -174,7 +174,6 @@ impl Body {
 /// `let` bindings for shared values and `sin_cos` pairs, single-use values inlined, a comment
 /// where each joint's block begins.
 fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Body {
-    let live = dag.live(outputs);
     let mut emitter = Emitter {
         dag,
         names: HashMap::new(),
@@ -192,7 +191,7 @@ fn function_body(dag: &Dag, outputs: &[Id], labels: &[String], trig: Trig) -> Bo
                     emitter.statements.push(super::comment(label));
                 }
             }
-            Step::Trig(slot) => emitter.sin_cos(slot, &live),
+            Step::Trig { slot, sin, cos } => emitter.sin_cos(slot, sin, cos),
             Step::Bind(id) => {
                 temporaries += 1;
                 let name = format_ident!("t{}", temporaries);
@@ -225,13 +224,8 @@ struct Emitter<'a> {
 impl Emitter<'_> {
     /// `let (sK, cK) = ::kinc_runtime::math::sin_cos(angle);` (or only the half that is used):
     /// math through the runtime, which takes it from `std` or `libm`.
-    fn sin_cos(&mut self, slot: u32, live: &[bool]) {
+    fn sin_cos(&mut self, slot: u32, sin: Option<Id>, cos: Option<Id>) {
         let angle = self.dag.angles()[slot as usize];
-        let find = |want: fn(u32) -> Node| {
-            (0..self.dag.len() as Id)
-                .find(|&id| live[id as usize] && self.dag.node(id) == want(slot))
-        };
-        let (sin, cos) = (find(Node::Sin), find(Node::Cos));
         let suffix = if angle.scale == 1.0 && angle.offset == 0.0 {
             format!("{}", angle.variable + 1)
         } else {
@@ -293,18 +287,12 @@ impl Emitter<'_> {
         }
     }
 
-    /// Operator precedence: sums 1, products 2, negation 3, atoms 4.
+    /// Operator precedence ([`crate::back::precedence`]); a bound node is an atom.
     fn precedence(&self, id: Id) -> u8 {
         if self.names.contains_key(&id) {
             return 4;
         }
-        match self.dag.node(id) {
-            Node::Add(..) | Node::Sub(..) => 1,
-            Node::Mul(..) => 2,
-            Node::Neg(_) => 3,
-            Node::Const(bits) if f64::from_bits(bits) < 0.0 => 3,
-            _ => 4,
-        }
+        crate::back::precedence(self.dag.node(id))
     }
 
     /// The expression of `id`, with operands parenthesised so that the evaluation order is the
