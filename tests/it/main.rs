@@ -2,6 +2,7 @@
 mod c_back;
 mod classes;
 mod compiles;
+mod constants;
 mod corpus;
 mod dh_arms;
 mod generated;
