@@ -433,6 +433,16 @@ fn velocity_ik_of_a_redundant_arm_keeps_the_task_with_a_null_space_motion() {
     let singular = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0];
     let twist = [0.1, 0.0, 0.0, 0.0, 0.0, 0.0];
     assert!(Iiwa7::velocity_ik(&singular, &twist, 0.0, None).is_none());
-    let damped = Iiwa7::velocity_ik(&singular, &twist, 1e-2, None).expect("damped");
-    assert!(damped.iter().all(|v| v.is_finite()));
+    let damping = 1e-2;
+    let damped = Iiwa7::velocity_ik(&singular, &twist, damping, None).expect("damped");
+    // q̇ = Jᵀ(JJᵀ + λ²I)⁻¹v, written out here with nalgebra's general inverse.
+    let j = nalgebra::DMatrix::from_fn(6, 7, |r, c| Iiwa7::jacobian(&singular)[(r, c)]);
+    let inner = &j * j.transpose() + nalgebra::DMatrix::identity(6, 6) * (damping * damping);
+    let expected = j.transpose()
+        * inner.try_inverse().expect("damped is regular")
+        * nalgebra::DVector::from_column_slice(&twist);
+    assert!(
+        (0..7).all(|i| (damped[i] - expected[i]).abs() < 1e-9 * expected.amax().max(1.0)),
+        "{damped:?} against {expected:?}"
+    );
 }

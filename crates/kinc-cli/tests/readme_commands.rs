@@ -1,6 +1,7 @@
 //! End-to-end tests of the README's commands that `cli.rs` does not reach: `kinc project`,
 //! `kinc triangulate`, `kinc schema`, `generate --chain/--name`, `analyze --force` and
-//! `--encoder-bits`, `ellipsoids` with several `--q`, `check` on several robots, and the shipped
+//! `--encoder-bits`, `ellipsoids` with several `--q`, `check` on several robots, the README's pictures (redrawn and
+//! rendered by a real SVG renderer), and the shipped
 //! pose file through `ik --poses` and `path`. Every
 //! number is compared with a formula written out here (the seed chapter's equations).
 
@@ -342,4 +343,105 @@ fn the_shipped_pose_file_solves_and_its_path_crosses_one_singularity() {
         let q5 = if i == 10 { 0.0 } else { 0.2 - 0.02 * i as f64 };
         assert!((q[4] - q5).abs() < 1e-9, "pose {i}: {q:?}");
     }
+}
+
+/// The README's pictures: its commands draw the committed files byte for byte, and a real SVG
+/// renderer (librsvg's `rsvg-convert`, which `.ci/run` installs) draws each without a warning,
+/// at the figure's size, with its content inside a blank margin (nothing cut off at an edge).
+#[test]
+fn readme_pictures_are_what_its_commands_draw_and_render_whole() {
+    let readme = std::fs::read_to_string(format!("{ROOT}/README.md")).expect("README.md");
+    let commands: Vec<String> = readme
+        .replace("\\\n", " ")
+        .lines()
+        .filter(|line| line.starts_with("kinc ") && line.contains("--svg docs/images/"))
+        .map(str::to_string)
+        .collect();
+    let linked = readme.matches("](docs/images/").count();
+    assert!(commands.len() == 3 && linked == 3, "{commands:?}");
+
+    let scratch = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("readme-pictures");
+    std::fs::create_dir_all(&scratch).expect("a scratch folder");
+    for command in &commands {
+        let words: Vec<&str> = command.split_whitespace().skip(1).collect();
+        let committed = words
+            .iter()
+            .find(|w| w.starts_with("docs/images/"))
+            .expect("the picture's path");
+        let drawn = scratch.join(committed.trim_start_matches("docs/images/"));
+        let drawn_str = drawn.to_str().expect("a UTF-8 path");
+        let args: Vec<&str> = words
+            .iter()
+            .map(|w| if w == committed { drawn_str } else { w })
+            .collect();
+        let (code, stdout, stderr) = kinc(&args);
+        assert_eq!(code, Some(0), "{command}:\n{stdout}\n{stderr}");
+        let svg = std::fs::read_to_string(&drawn).expect("the drawn picture");
+        let committed_svg =
+            std::fs::read_to_string(format!("{ROOT}/{committed}")).expect("the README's picture");
+        assert!(
+            svg == committed_svg,
+            "{committed} is stale: run `{command}`"
+        );
+
+        let png = drawn.with_extension("png");
+        let rendered = Command::new("rsvg-convert")
+            .arg(&drawn)
+            .arg("-o")
+            .arg(&png)
+            .output()
+            .expect("rsvg-convert (apt-get install librsvg2-bin) renders the README's pictures");
+        let warnings = String::from_utf8_lossy(&rendered.stderr);
+        assert!(
+            rendered.status.success() && warnings.is_empty(),
+            "{committed}: {warnings}"
+        );
+        check_rendered(committed, &svg, &png);
+    }
+}
+
+/// A rendered picture (8-bit RGB or RGBA) has the SVG's size, a blank margin of 3 pixels all
+/// round, and drawn content over at least a twentieth of its area.
+fn check_rendered(name: &str, svg: &str, png: &std::path::Path) {
+    let document = roxmltree::Document::parse(svg).expect("SVG");
+    let size = |key: &str| -> u32 {
+        let value: f64 = document
+            .root_element()
+            .attribute(key)
+            .and_then(|v| v.parse().ok())
+            .expect("the figure's size");
+        value.ceil() as u32
+    };
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(png).expect("the rendered picture"),
+    ));
+    let mut reader = decoder.read_info().expect("a PNG");
+    let mut pixels = vec![0; reader.output_buffer_size().expect("a PNG size")];
+    let frame = reader.next_frame(&mut pixels).expect("a PNG frame");
+    assert_eq!(frame.bit_depth, png::BitDepth::Eight, "{name}");
+    let (width, height) = (frame.width, frame.height);
+    assert_eq!((width, height), (size("width"), size("height")), "{name}");
+    let channels = frame.line_size / width as usize;
+    // Blank: white, or nothing at all (the last row of a figure whose height is not a whole
+    // number of pixels is only partly covered by its white background).
+    let white = |x: u32, y: u32| {
+        let at = y as usize * frame.line_size + x as usize * channels;
+        let pixel = &pixels[at..at + channels];
+        pixel[..3].iter().all(|&c| c == 255) || (channels == 4 && pixel[3] == 0)
+    };
+    let margin = 3;
+    for y in 0..height {
+        for x in 0..width {
+            let edge = x < margin || y < margin || x >= width - margin || y >= height - margin;
+            assert!(!edge || white(x, y), "{name}: drawn at its edge ({x}, {y})");
+        }
+    }
+    let drawn = (0..height)
+        .flat_map(|y| (0..width).map(move |x| (x, y)))
+        .filter(|&(x, y)| !white(x, y))
+        .count();
+    assert!(
+        drawn * 20 >= (width * height) as usize,
+        "{name}: only {drawn} drawn pixels"
+    );
 }
