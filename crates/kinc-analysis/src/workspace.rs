@@ -192,11 +192,34 @@ impl Workspace {
 /// Samples the reachable workspace of a chain: the tip positions at `options.samples` random
 /// configurations within the joint limits.
 pub fn reachable(chain: &Chain, options: &Options) -> Result<Workspace, WorkspaceError> {
+    reachable_with_progress(chain, options, &mut |_| {})
+}
+
+/// How often the sampling functions report progress, in samples.
+const PROGRESS_EVERY: usize = 1024;
+
+/// [`reachable`], calling `progress` with the number of samples taken so far every
+/// [`PROGRESS_EVERY`] samples and once at the end (for a progress bar).
+///
+/// ```
+/// use kinc_analysis::workspace::{Options, reachable_with_progress};
+/// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/planar_2r.yaml")).unwrap();
+/// let chain = kinc::front::load_str("planar_2r.yaml", &text).model.unwrap().main_chain().unwrap();
+/// let mut reported = Vec::new();
+/// let options = Options { samples: 3000, seed: 1 };
+/// reachable_with_progress(&chain, &options, &mut |done| reported.push(done)).unwrap();
+/// assert_eq!(reported, [1024, 2048, 3000]);
+/// ```
+pub fn reachable_with_progress(
+    chain: &Chain,
+    options: &Options,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Workspace, WorkspaceError> {
     check(chain, options)?;
     let mut rng = SplitMix64::new(options.seed);
-    let points: Vec<Vector3<f64>> = (0..options.samples)
-        .map(|_| eval::fk(chain, &random_configuration(chain, &mut rng)).translation)
-        .collect();
+    let points: Vec<Vector3<f64>> = sample(options.samples, progress, || {
+        eval::fk(chain, &random_configuration(chain, &mut rng)).translation
+    });
     let (min, max) = bounds(&points);
     Ok(Workspace {
         chain: chain.label(),
@@ -240,6 +263,19 @@ pub fn with_ranges(chain: &Chain, ranges: &[(&str, f64, f64)]) -> Result<Chain, 
         variable.upper = Some(upper);
     }
     Ok(limited)
+}
+
+/// `count` values of `draw`, reporting the number drawn to `progress` every
+/// [`PROGRESS_EVERY`] and at the end.
+fn sample<T>(count: usize, progress: &mut dyn FnMut(usize), mut draw: impl FnMut() -> T) -> Vec<T> {
+    let mut values = Vec::with_capacity(count);
+    for done in 1..=count {
+        values.push(draw());
+        if done % PROGRESS_EVERY == 0 || done == count {
+            progress(done);
+        }
+    }
+    values
 }
 
 fn check(chain: &Chain, options: &Options) -> Result<(), WorkspaceError> {
@@ -449,6 +485,18 @@ pub fn dexterous_planar(
     resolution: usize,
     orientation_bins: usize,
 ) -> Result<PlanarWorkspaces, WorkspaceError> {
+    dexterous_planar_with_progress(chain, options, resolution, orientation_bins, &mut |_| {})
+}
+
+/// [`dexterous_planar`], calling `progress` with the number of samples taken so far as
+/// [`reachable_with_progress`] does.
+pub fn dexterous_planar_with_progress(
+    chain: &Chain,
+    options: &Options,
+    resolution: usize,
+    orientation_bins: usize,
+    progress: &mut dyn FnMut(usize),
+) -> Result<PlanarWorkspaces, WorkspaceError> {
     check(chain, options)?;
     if !conditioning::is_planar(chain) {
         return Err(WorkspaceError::NotPlanar {
@@ -457,16 +505,14 @@ pub fn dexterous_planar(
     }
     let bins = orientation_bins.clamp(1, 64);
     let mut rng = SplitMix64::new(options.seed);
-    let samples: Vec<([f64; 2], f64)> = (0..options.samples)
-        .map(|_| {
-            let pose = eval::fk(chain, &random_configuration(chain, &mut rng));
-            let r = pose.rotation;
-            (
-                [pose.translation.x, pose.translation.y],
-                r[(1, 0)].atan2(r[(0, 0)]),
-            )
-        })
-        .collect();
+    let samples: Vec<([f64; 2], f64)> = sample(options.samples, progress, || {
+        let pose = eval::fk(chain, &random_configuration(chain, &mut rng));
+        let r = pose.rotation;
+        (
+            [pose.translation.x, pose.translation.y],
+            r[(1, 0)].atan2(r[(0, 0)]),
+        )
+    });
     let mut lo = [f64::INFINITY; 2];
     let mut hi = [f64::NEG_INFINITY; 2];
     for (p, _) in &samples {

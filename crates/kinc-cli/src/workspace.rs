@@ -4,8 +4,10 @@
 use crate::Failure;
 use crate::args::{self, ChainArgs};
 use crate::output::{self, FormatArg, Num, nums, plural, text};
+use crate::progress::Progress;
+use kinc::chain::Chain;
 use kinc_analysis::plot::{self, WorkspacePicture};
-use kinc_analysis::workspace::{self, Options, Plane};
+use kinc_analysis::workspace::{self, Grid, Options, Plane, Workspace, WorkspaceError};
 use serde::Serialize;
 use std::fmt;
 use std::path::PathBuf;
@@ -90,6 +92,70 @@ fn parse_range(text: &str) -> Result<(String, f64, f64), Failure> {
     Ok((joint.trim().to_string(), value(lo)?, value(hi)?))
 }
 
+/// The sampling passes of one `kinc workspace` run.
+struct Sampled {
+    ws: Workspace,
+    /// The workspace with the `--range` joint ranges, when some are given.
+    limited: Option<Workspace>,
+    /// The dexterous cells of a planar chain.
+    dexterous: Option<Grid>,
+}
+
+/// Samples the workspace, again with `ranges` when there are some, and the dexterous workspace
+/// on a grid of `dexterity_cells` when given, with one progress line over all the passes.
+fn sample(
+    chain: &Chain,
+    options: &Options,
+    ranges: &[(String, f64, f64)],
+    dexterity_cells: Option<usize>,
+) -> Result<Sampled, WorkspaceError> {
+    let passes = 1 + usize::from(!ranges.is_empty()) + usize::from(dexterity_cells.is_some());
+    let mut progress = Progress::new(options.samples * passes, "samples");
+    let sampled = sample_passes(chain, options, ranges, dexterity_cells, &mut progress);
+    progress.finish();
+    sampled
+}
+
+/// The passes of [`sample`], one after the other on `progress`.
+fn sample_passes(
+    chain: &Chain,
+    options: &Options,
+    ranges: &[(String, f64, f64)],
+    dexterity_cells: Option<usize>,
+    progress: &mut Progress,
+) -> Result<Sampled, WorkspaceError> {
+    let ws = workspace::reachable_with_progress(chain, options, &mut |done| progress.update(done))?;
+    let mut offset = options.samples;
+    let limited = if ranges.is_empty() {
+        None
+    } else {
+        let named: Vec<(&str, f64, f64)> = ranges
+            .iter()
+            .map(|(j, lo, hi)| (j.as_str(), *lo, *hi))
+            .collect();
+        let limited_chain = workspace::with_ranges(chain, &named)?;
+        let limited = workspace::reachable_with_progress(&limited_chain, options, &mut |done| {
+            progress.update(offset + done)
+        })?;
+        offset += options.samples;
+        Some(limited)
+    };
+    let dexterous = match dexterity_cells {
+        Some(cells) => Some(
+            workspace::dexterous_planar_with_progress(chain, options, cells, 12, &mut |done| {
+                progress.update(offset + done)
+            })?
+            .dexterous,
+        ),
+        None => None,
+    };
+    Ok(Sampled {
+        ws,
+        limited,
+        dexterous,
+    })
+}
+
 /// Samples, summarises, and draws when asked.
 pub fn run(request: &Args) -> Result<(), Failure> {
     let (model, chain) = request.chain.load()?;
@@ -97,8 +163,21 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         samples: request.samples as usize,
         seed: request.seed,
     };
-    let ws = workspace::reachable(&chain, &options).map_err(|e| Failure::Usage(e.to_string()))?;
+    let ranges = request
+        .ranges
+        .iter()
+        .map(|r| parse_range(r))
+        .collect::<Result<Vec<_>, _>>()?;
     let plane = request.plane.unwrap_or_else(|| Plane::default_for(&chain));
+    let planar = kinc_analysis::conditioning::is_planar(&chain) && plane == Plane::Xy;
+    // Dexterity needs many samples per cell: a coarser grid than the reachable one.
+    let dexterity_cells = (request.resolution as usize / 4).max(8);
+    let sampled = sample(&chain, &options, &ranges, planar.then_some(dexterity_cells));
+    let Sampled {
+        ws,
+        limited: limited_ws,
+        dexterous,
+    } = sampled.map_err(|e| Failure::Usage(e.to_string()))?;
     let mut grid = ws.grid(plane, request.resolution as usize);
     grid.fill_pinholes();
     // Random samples leave cells empty when there are few per cell: say so, with the fix.
@@ -112,41 +191,15 @@ pub fn run(request: &Args) -> Result<(), Failure> {
             (ws.points.len() as f64 * 8.0 / per_cell).ceil()
         );
     }
-    let ranges = request
-        .ranges
-        .iter()
-        .map(|r| parse_range(r))
-        .collect::<Result<Vec<_>, _>>()?;
-    let limited = if ranges.is_empty() {
-        None
-    } else {
-        let named: Vec<(&str, f64, f64)> = ranges
-            .iter()
-            .map(|(j, lo, hi)| (j.as_str(), *lo, *hi))
-            .collect();
-        let other = workspace::with_ranges(&chain, &named)
-            .and_then(|c| workspace::reachable(&c, &options))
-            .map_err(|e| Failure::Usage(e.to_string()))?;
+    let limited = limited_ws.map(|other| {
         let mut cells = grid.with_points(other.points.iter().map(|p| plane.project(p)));
         cells.fill_pinholes();
         let described: Vec<String> = ranges
             .iter()
             .map(|(j, lo, hi)| format!("{j} ∈ [{lo:.3}, {hi:.3}]"))
             .collect();
-        Some((cells, described.join(", ")))
-    };
-    let planar = kinc_analysis::conditioning::is_planar(&chain) && plane == Plane::Xy;
-    // Dexterity needs many samples per cell: a coarser grid than the reachable one.
-    let dexterous = if planar {
-        let cells = (request.resolution as usize / 4).max(8);
-        Some(
-            workspace::dexterous_planar(&chain, &options, cells, 12)
-                .map_err(|e| Failure::Usage(e.to_string()))?
-                .dexterous,
-        )
-    } else {
-        None
-    };
+        (cells, described.join(", "))
+    });
     if let Some(path) = &request.svg {
         let poses = workspace::spread_configurations(&chain, 3);
         let picture = plot::workspace_figure(&WorkspacePicture {
