@@ -142,8 +142,10 @@ fn big_and_hostile_files_stay_within_budget() {
 
     if let Some(peak) = peak_memory() {
         eprintln!("peak memory: {} MB", peak >> 20);
-        // The target is 500 MB; measured 1014 MB (the 400k-sibling file dominates), a
-        // known gap: this bound catches regressions beyond it.
-        assert!(peak < 1536 << 20, "peak memory {} MB", peak >> 20);
+        // The target is 500 MB; measured 965 MB, a known gap: the 400k-sibling file
+        // dominates, 746 MB when loaded (its 44 MB text twice, roxmltree's tree of 317 MB and
+        // the urdf_rs values read from it, about 310 MB, alive together), then 220 MB for its
+        // 400k chains. This bound catches regressions beyond that.
+        assert!(peak < 1200 << 20, "peak memory {} MB", peak >> 20);
     }
 }

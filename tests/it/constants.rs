@@ -92,8 +92,9 @@ fn stated_axis_relations_hold_in_the_generated_jacobian() {
                 }
             }
         }
-        let method_of_class = match chain.ik_class.split('/').next() {
-            Some(family @ ("numeric" | "search")) => family,
+        let family = chain.ik_class.split('/').next().unwrap_or_default();
+        let method_of_class = match family {
+            "numeric" | "search" => family,
             _ => "closed-form",
         };
         if chain.ik_method != method_of_class {

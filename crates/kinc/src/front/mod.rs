@@ -98,7 +98,12 @@ pub fn load_limited(path: impl AsRef<Path>, max_bytes: u64) -> Loaded {
     let path = path.as_ref();
     let shown = path.display().to_string();
     match read_limited(path, max_bytes) {
-        Ok(bytes) => load_bytes(&shown, &bytes),
+        // Text without NUL bytes is handed over, not copied: a big file is held once.
+        Ok(bytes) => match String::from_utf8(bytes) {
+            Ok(text) if !text.contains('\0') => load_text(&shown, text),
+            Ok(text) => load_bytes(&shown, text.as_bytes()),
+            Err(e) => load_bytes(&shown, e.as_bytes()),
+        },
         Err(d) => Loaded {
             source: SourceFile::new(shown, ""),
             model: None,
@@ -119,7 +124,10 @@ pub fn read_limited(path: &Path, max_bytes: u64) -> Result<Vec<u8>, Diagnostic> 
             .with_hint("check the path and the file's permissions")
     };
     let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
+    // Sized from the file's length where it has one (not for devices and pipes), so that the
+    // buffer is not grown by doubling past it.
+    let expected = file.metadata().map_or(0, |m| m.len()).min(max_bytes);
+    let mut bytes = Vec::with_capacity(usize::try_from(expected).unwrap_or(0).saturating_add(1));
     file.take(max_bytes.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(io)?;
@@ -197,8 +205,13 @@ fn shown_text(bytes: &[u8]) -> String {
 /// A xacro file (`.xacro`, `.urdf.xacro`) is expanded with the packages of the environment
 /// ([`xacro::Options::from_environment`]); [`xacro::load`] takes explicit options.
 pub fn load_str(path: &str, text: &str) -> Loaded {
+    load_text(path, text.to_string())
+}
+
+/// [`load_str`] of a text it may keep.
+fn load_text(path: &str, text: String) -> Loaded {
     if Format::from_path(path) == Some(Format::Xacro) {
-        return xacro::load_str(path, text, &xacro::Options::from_environment());
+        return xacro::load_str(path, &text, &xacro::Options::from_environment());
     }
     let source = SourceFile::new(path, text);
     let parsed = parse(&source);

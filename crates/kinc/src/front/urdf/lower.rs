@@ -10,6 +10,8 @@ use nalgebra::Vector3;
 pub(super) fn lower(urdf: &urdf_rs::Robot, located: Option<&Located>) -> Robot {
     let mut robot = Robot::new(urdf.name.clone());
     robot.span = located.map_or(Span::NONE, |l| l.robot);
+    robot.links.reserve_exact(urdf.links.len());
+    robot.joints.reserve_exact(urdf.joints.len());
     for (i, link) in urdf.links.iter().enumerate() {
         let span = located
             .and_then(|l| l.links.get(i))
@@ -43,8 +45,8 @@ fn lower_joint(urdf: &urdf_rs::Joint, location: Option<&JointLocation>, robot: &
         urdf.child.link.clone(),
     );
     let xyz = urdf.origin.xyz.0;
-    joint.origin = match location.and_then(|l| l.rotation) {
-        Some(rotation) => Frame::new(rotation, Vector3::from(xyz)),
+    joint.origin = match location.and_then(|l| l.rotation.as_deref()) {
+        Some(&rotation) => Frame::new(rotation, Vector3::from(xyz)),
         None => Frame::xyz_rpy(xyz, urdf.origin.rpy.0),
     };
     joint.axis = Vector3::from(urdf.axis.xyz.0);

@@ -122,6 +122,8 @@ pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagno
         .map_err(|e| vec![errors::xml_error(source, &e)])?;
     let mut reader = read::Reader::new(source);
     let read = reader.document(&document);
+    // The XML tree is the largest thing held (several times the text): free it before lowering.
+    drop(document);
     // Report in file order, whatever order the checks ran in.
     reader.diagnostics.sort_by_key(|d| d.span.start);
     match read {

@@ -32,8 +32,9 @@ pub(super) struct JointLocation {
     pub(super) limit: Option<Span>,
     /// The `<mimic>` start tag, when there is one.
     pub(super) mimic: Option<Span>,
-    /// The exact rotation given by `quat_xyzw` (the `Pose` holds its rpy).
-    pub(super) rotation: Option<Matrix3<f64>>,
+    /// The exact rotation given by `quat_xyzw` (the `Pose` holds its rpy); boxed, as few
+    /// joints have one.
+    pub(super) rotation: Option<Box<Matrix3<f64>>>,
 }
 
 pub(super) struct Reader<'s> {
@@ -196,6 +197,13 @@ impl<'s> Reader<'s> {
             }
         }
         self.unknown_attributes(root, "robot", &["name", "version"]);
+        // Sized once: a robot of many links would otherwise be copied by doubling.
+        let count = |tag: &str| elements(root).filter(|e| e.has_tag_name(tag)).count();
+        let (links, joints) = (count("link"), count("joint"));
+        robot.links.reserve_exact(links);
+        located.links.reserve_exact(links);
+        robot.joints.reserve_exact(joints);
+        located.joints.reserve_exact(joints);
         for child in elements(root) {
             match child.tag_name().name() {
                 "link" => self.link(child, &mut robot, &mut located),
@@ -269,7 +277,9 @@ impl<'s> Reader<'s> {
         let child = self.link_reference(node, "child", &owner, span);
         let mut origin = urdf_rs::Pose::default();
         if let Some(element) = first_element(node, "origin") {
-            (origin, location.rotation) = self.origin(element, &owner);
+            let rotation;
+            (origin, rotation) = self.origin(element, &owner);
+            location.rotation = rotation.map(Box::new);
         }
         let mut axis = urdf_rs::Axis::default();
         if let Some(element) = first_element(node, "axis") {
