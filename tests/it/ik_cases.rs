@@ -486,3 +486,84 @@ fn small_spatial_and_planar_arms_round_trip() {
         }
     }
 }
+
+/// A chain without joints has one pose: its IK is one empty solution there (not singular: it
+/// has no motion to lose), through the interpreter, the executor and a run-time request alike,
+/// and nothing at any other position or orientation.
+#[test]
+fn a_chain_without_joints_solves_its_one_pose_with_the_empty_configuration() {
+    let text = "name: welded\nlinks: [base, tool]\njoints:\n  - {name: weld, type: fixed, parent: base, child: tool, origin: {xyz: [0.1, 0, 0.2], rpy: [0, 0.3, 0]}}\nchain: {base: base, tip: tool}\n";
+    let chain = kinc::front::load_str("welded.yaml", text)
+        .model
+        .expect("valid")
+        .main_chain()
+        .expect("one chain");
+    assert_eq!(chain.dof(), 0);
+    let analysis = Analysis::of(&chain);
+    assert_eq!(analysis.task, kinc_runtime::ik::Task::POSE);
+    let solver = Solver::new(&chain, &analysis);
+    let executor = kinc::ik::exec::Executor::new(&chain, &analysis).expect("executes");
+    let interpreted = kinc::ik::Interpreted::<0>::new(&solver).expect("0 joints");
+    let home = kinc::eval::fk(&chain, &[]);
+    let moved = Frame::translation(nalgebra::Vector3::new(0.0, 0.0, 1e-4)).then(&home);
+    let turned = home.then(&Frame::rotation(kinc::geom::rot_z(1e-4)));
+    for (target, expected) in [(home, 1), (moved, 0), (turned, 0)] {
+        let solved = solver.solve(&target, None);
+        assert_eq!(solved.len(), expected, "{target:?}");
+        assert!(solved.iter().all(|s| s.q.is_empty() && !s.singular));
+        let mut executed = Vec::new();
+        executor.solve(
+            &target.to_matrix(),
+            0.0,
+            None,
+            &mut kinc::ik::exec::Scratch::default(),
+            &mut |q, singular| executed.push((q.len(), singular)),
+        );
+        assert_eq!(executed, vec![(0, false); expected]);
+        let mut requested = Solutions::<0, 4>::new();
+        let tool = Frame::translation(nalgebra::Vector3::new(0.0, 0.0, 0.1)).to_isometry();
+        kinc_runtime::ik::IkRequest::new().tool(tool).solve_on(
+            &interpreted,
+            &(target.to_isometry() * tool),
+            &mut requested,
+        );
+        assert_eq!(requested.len(), expected);
+        assert!((0..requested.len()).all(|i| !requested.is_singular(i)));
+    }
+}
+
+/// A run-time request flags a solution singular where the plain solve does: a chain shorter
+/// than its task (the 4-DOF OpenManipulator-X given whole poses) is not singular everywhere.
+#[test]
+fn requests_flag_singularities_as_the_plain_solve_does_on_short_chains() {
+    use kinc_runtime::ik::IkRequest;
+    use kinc_tests::robots::open_manipulator_x::OpenManipulatorX;
+    let mut random = rng(404);
+    let mut singular = 0;
+    for _ in 0..200 {
+        let q: [f64; 4] = std::array::from_fn(|i| {
+            let (lo, hi) = (OpenManipulatorX::LOWER[i], OpenManipulatorX::UPPER[i]);
+            rand::RngExt::random_range(&mut random, lo..hi)
+        });
+        let pose = OpenManipulatorX::fk(&q);
+        let plain = OpenManipulatorX::ik(&pose);
+        let requested = IkRequest::new()
+            .tool(nalgebra::Isometry3::identity())
+            .solve::<OpenManipulatorX, 16>(&pose);
+        assert_eq!(plain.len(), requested.len(), "{q:?}");
+        for i in 0..plain.len() {
+            let j = (0..requested.len())
+                .find(|&j| {
+                    (0..4)
+                        .all(|k| (plain.as_slice()[i][k] - requested.as_slice()[j][k]).abs() < 1e-9)
+                })
+                .expect("the same solutions");
+            assert_eq!(plain.is_singular(i), requested.is_singular(j), "{q:?}");
+            singular += usize::from(plain.is_singular(i));
+        }
+    }
+    assert!(
+        singular < 20,
+        "{singular} singular solutions at random poses"
+    );
+}

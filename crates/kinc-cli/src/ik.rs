@@ -16,17 +16,17 @@ use serde::Serialize;
 use std::fmt;
 use std::path::PathBuf;
 
-/// `receiver.method::<N>(args)` for a chain of `dof` joints (1 to 12), as `Ok`; a usage error
+/// `receiver.method::<N>(args)` for a chain of `dof` joints (0 to 12), as `Ok`; a usage error
 /// naming `what` for other chains. Requests are solved on fixed-size arrays.
 macro_rules! with_dof {
     ($dof:expr, $what:expr, $receiver:ident . $method:ident ( $($arg:expr),* )) => {
-        with_dof!(@ $dof, $what, $receiver, $method, ($($arg),*), 1 2 3 4 5 6 7 8 9 10 11 12)
+        with_dof!(@ $dof, $what, $receiver, $method, ($($arg),*), 0 1 2 3 4 5 6 7 8 9 10 11 12)
     };
     (@ $dof:expr, $what:expr, $receiver:ident, $method:ident, $args:tt, $($n:literal)*) => {
         match $dof {
             $($n => Ok(with_dof!(@call $receiver, $method, $n, $args)),)*
             dof => Err(Failure::Usage(format!(
-                "{} take chains of 1 to 12 joints; this one has {dof}",
+                "{} take chains of 0 to 12 joints; this one has {dof}",
                 $what
             ))),
         }

@@ -116,7 +116,8 @@ where
     let jjt: nalgebra::Matrix6<f64> = rows * rows.transpose();
     let mut sorted: [f64; 6] = jjt.symmetric_eigenvalues().into();
     sorted.sort_unstable_by(|a: &f64, b: &f64| b.total_cmp(a));
-    rank_needed > 0 && sorted[rank_needed - 1] > RANK * sorted[0].max(f64::MIN_POSITIVE)
+    // Without joints (or a task) there is no direction to lose.
+    rank_needed == 0 || sorted[rank_needed - 1] > RANK * sorted[0].max(f64::MIN_POSITIVE)
 }
 
 /// Whether every entry of `actual` that the task constrains matches `target` within [`EXACT`]

@@ -86,6 +86,32 @@ pub fn is_singular<const N: usize>(a: &SMatrix<f64, 6, N>, task: &Task) -> bool 
     smallest <= SINGULAR * largest
 }
 
+/// Whether the task Jacobian `a` has lost rank: fewer than `min(task rows, joints)` singular
+/// values above [`SINGULAR`] times the largest, with `joints` the columns that move (a held
+/// joint's column is zero). A chain shorter than its task (a 4-DOF arm given whole poses) is
+/// singular only where it loses one of its own directions; a chain without joints never is.
+///
+/// ```
+/// use kinc_runtime::ik::{Task, nullspace::lost_rank};
+/// let mut a = nalgebra::SMatrix::<f64, 6, 2>::zeros();
+/// a[(0, 0)] = 2.0;
+/// a[(1, 1)] = 0.5;
+/// // Two joints for a three-row task: both of their directions are there.
+/// assert!(!lost_rank(&a, &Task::POSITION, 2));
+/// a[(1, 1)] = 0.0;
+/// assert!(lost_rank(&a, &Task::POSITION, 2));
+/// ```
+pub fn lost_rank<const N: usize>(a: &SMatrix<f64, 6, N>, task: &Task, joints: usize) -> bool {
+    let rank = task.count.min(joints);
+    if rank == 0 {
+        return false;
+    }
+    let mut values: [f64; 6] = SymmetricEigen::new(a * a.transpose()).eigenvalues.into();
+    values.sort_unstable_by(|x, y| y.total_cmp(x));
+    // Squared singular values: compare with the square of the ratio.
+    values[rank - 1].max(0.0) <= SINGULAR * SINGULAR * values[0]
+}
+
 /// The part of the joint motion `dq` that does not move the task to first order: `dq` minus
 /// its projection onto the row space of `a`, with a tiny damping so that directions the task
 /// barely sees (at and near a singularity) count as self-motion.

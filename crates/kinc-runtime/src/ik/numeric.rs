@@ -19,6 +19,10 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
     let mut raw = Candidates::<N, RAW>::new();
+    // A chain without joints has one configuration, the empty one: a solution when its fixed
+    // tip pose is the target.
+    let only = [[0.0; N]];
+    let seeds = if N == 0 { &only[..] } else { seeds };
     for seed in seeds {
         let mut q = *seed;
         let residual = damped_least_squares(&mut q, target, chain, 100, 1e-3, true);

@@ -23,7 +23,7 @@
 //! ```
 
 use super::limits::nearest_variant;
-use super::nullspace::{self, is_singular, task_jacobian};
+use super::nullspace::{self, lost_rank, task_jacobian};
 use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
 use super::solutions::{Sink, SolutionSet, Solutions};
 use super::task::Task;
@@ -428,7 +428,7 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
     /// Whether the task Jacobian at `q` has lost rank.
     fn is_singular_at(&self, q: &[f64; N]) -> bool {
         let a = task_jacobian(&self.chain.jacobian(q), &self.task, self.hold);
-        is_singular(&a, &self.task)
+        lost_rank(&a, &self.task, N - usize::from(self.hold.is_some()))
     }
 
     /// Adds `q` to `out` if it is within the limits and not there yet.

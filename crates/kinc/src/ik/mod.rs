@@ -126,7 +126,11 @@ impl Analysis {
             Err(reason) => return Analysis::numeric(chain, None, reason),
         };
         if zero.is_empty() {
-            return Analysis::numeric(chain, None, "the chain has no joints".into());
+            return Analysis::numeric(
+                chain,
+                None,
+                "the chain has no joints: its tip has one pose, the only one solved (by the empty configuration)".into(),
+            );
         }
         if let Some(analysis) = planar(chain, &zero) {
             return analysis;
@@ -249,7 +253,9 @@ fn numeric_task(chain: &Chain) -> Task {
     {
         return classes::planar_task(&normal, chain.dof() >= 3);
     }
-    if chain.dof() >= 6 {
+    // A chain without joints has one pose, orientation and all; from 6 joints the pose is
+    // constrained whole.
+    if chain.dof() == 0 || chain.dof() >= 6 {
         Task::POSE
     } else {
         Task::POSITION

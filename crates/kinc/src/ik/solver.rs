@@ -73,7 +73,7 @@ impl<'a> Solver<'a> {
                 }
             };
         }
-        dispatch!(1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
+        dispatch!(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12)
     }
 
     fn solve_n<const N: usize>(&self, target: &Frame, free: Option<f64>) -> Vec<Solution> {
