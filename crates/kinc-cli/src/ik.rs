@@ -120,9 +120,12 @@ struct Free {
 
 #[derive(Debug, Serialize)]
 struct SolutionReport {
-    position_error: f64,
+    /// The largest position error in the task (m); `None` when the task has no position rows.
+    position_error: Option<f64>,
     q: Vec<Num>,
-    rotation_error: f64,
+    /// The largest rotation error in the task (rad); `None` when the task leaves the
+    /// orientation free.
+    rotation_error: Option<f64>,
     singular: bool,
 }
 
@@ -221,9 +224,15 @@ fn reports(
             let fk = kinc::eval::fk(chain, q).to_matrix();
             let (position_error, rotation_error) = analysis.task.residual(&matrix, &fk);
             SolutionReport {
-                position_error,
+                position_error: analysis
+                    .task
+                    .constrains_position()
+                    .then_some(position_error),
                 q: nums(q.iter().copied()),
-                rotation_error,
+                rotation_error: analysis
+                    .task
+                    .constrains_rotation()
+                    .then_some(rotation_error),
                 singular: *singular,
             }
         })
@@ -498,14 +507,13 @@ impl fmt::Display for IkReport {
         }
         for (i, s) in self.solutions.iter().enumerate() {
             let flag = if s.singular { "  singular" } else { "" };
-            writeln!(
-                f,
-                "{:>3}  {}  error {:.1e} m {:.1e} rad{flag}",
-                i + 1,
-                text_nums(&s.q),
-                s.position_error,
-                s.rotation_error
-            )?;
+            let error = match (s.position_error, s.rotation_error) {
+                (Some(p), Some(r)) => format!("{p:.1e} m {r:.1e} rad"),
+                (Some(p), None) => format!("{p:.1e} m (orientation free)"),
+                (None, Some(r)) => format!("{r:.1e} rad (position free)"),
+                (None, None) => "none (nothing constrained)".to_string(),
+            };
+            writeln!(f, "{:>3}  {}  error {error}{flag}", i + 1, text_nums(&s.q))?;
         }
         Ok(())
     }

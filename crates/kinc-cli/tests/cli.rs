@@ -1271,6 +1271,18 @@ fn planar_ik_says_which_pose_components_it_uses() {
     ])
     .json("kinc ik with a tilted rotation");
     assert_eq!(r["task"]["used"], serde_json::json!(["x", "y"]));
+    // The orientation is not solved for, so it has no error to report (not an error of 0).
+    for s in r["solutions"].as_array().expect("solutions") {
+        assert!(s["rotation_error"].is_null(), "{s}");
+        assert!(
+            s["position_error"].as_f64().is_some_and(|e| e < 1e-12),
+            "{s}"
+        );
+    }
+    assert!(
+        text.contains("error") && text.contains("m (orientation free)"),
+        "{text}"
+    );
     let warnings = r["warnings"].as_array().expect("warnings");
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     assert!(
@@ -1288,6 +1300,12 @@ fn planar_ik_says_which_pose_components_it_uses() {
     ])
     .json("kinc ik in the plane");
     assert_eq!(r["warnings"], serde_json::json!([]));
+    for s in r["solutions"].as_array().expect("solutions") {
+        assert!(
+            s["rotation_error"].as_f64().is_some_and(|e| e < 1e-12),
+            "{s}"
+        );
+    }
     assert_eq!(
         r["task"]["used"],
         serde_json::json!(["x", "y", "rotation about z"])

@@ -38,6 +38,30 @@ impl Task {
         count: 3,
     };
 
+    /// Whether some row of the task constrains the orientation.
+    ///
+    /// ```
+    /// use kinc_runtime::ik::Task;
+    /// assert!(Task::POSE.constrains_rotation() && !Task::POSITION.constrains_rotation());
+    /// ```
+    pub fn constrains_rotation(&self) -> bool {
+        self.rows[..self.count]
+            .iter()
+            .any(|row| row[3..].iter().any(|x| *x != 0.0))
+    }
+
+    /// Whether some row of the task constrains the position.
+    ///
+    /// ```
+    /// use kinc_runtime::ik::Task;
+    /// assert!(Task::POSE.constrains_position() && Task::POSITION.constrains_position());
+    /// ```
+    pub fn constrains_position(&self) -> bool {
+        self.rows[..self.count]
+            .iter()
+            .any(|row| row[..3].iter().any(|x| *x != 0.0))
+    }
+
     /// The task residual of `actual` against `target`: `(position error, rotation error)`, each
     /// the largest absolute constrained component (m, rad).
     pub fn residual(&self, target: &[[f64; 4]; 4], actual: &[[f64; 4]; 4]) -> (f64, f64) {
