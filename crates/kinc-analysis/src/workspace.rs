@@ -198,8 +198,8 @@ pub fn reachable(chain: &Chain, options: &Options) -> Result<Workspace, Workspac
 /// How often the sampling functions report progress, in samples.
 const PROGRESS_EVERY: usize = 1024;
 
-/// [`reachable`], calling `progress` with the number of samples taken so far every
-/// [`PROGRESS_EVERY`] samples and once at the end (for a progress bar).
+/// [`reachable`], calling `progress` with the number of samples taken so far every 1024
+/// samples and once at the end (for a progress bar).
 ///
 /// ```
 /// use kinc_analysis::workspace::{Options, reachable_with_progress};
