@@ -1,20 +1,23 @@
-//! A `done/total` line on stderr for work long enough to wait for: drawn only when stderr is a
-//! terminal (never into pipes or logs) and only once the work has taken longer than
-//! [`SHOW_AFTER`], redrawn at every whole percent, cleared at the end.
+//! A progress bar on stderr for work long enough to wait for (indicatif's): drawn only when
+//! stderr is a terminal (never into pipes or logs) and only once the work has taken longer than
+//! [`SHOW_AFTER`], cleared at the end.
 
-use std::io::{IsTerminal, Write};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::time::{Duration, Instant};
 
 /// Work that finishes sooner than this shows no progress.
 pub const SHOW_AFTER: Duration = Duration::from_millis(500);
+
+/// How the bar reads: `[####    ] 1200/5000 poses (24%, 3s left)`.
+const TEMPLATE: &str = "[{bar:30}] {pos}/{len} {msg} ({percent}%, {eta} left)";
 
 /// Progress over a known number of items.
 pub struct Progress {
     total: usize,
     unit: &'static str,
     started: Instant,
-    shown: Option<usize>,
-    terminal: bool,
+    /// The bar, once the work has taken longer than [`SHOW_AFTER`].
+    bar: Option<ProgressBar>,
 }
 
 impl Progress {
@@ -24,29 +27,33 @@ impl Progress {
             total,
             unit,
             started: Instant::now(),
-            shown: None,
-            terminal: std::io::stderr().is_terminal(),
+            bar: None,
         }
     }
 
     /// `done` items are finished.
     pub fn update(&mut self, done: usize) {
-        if !self.terminal || self.started.elapsed() < SHOW_AFTER {
-            return;
+        if self.bar.is_none() && self.started.elapsed() >= SHOW_AFTER {
+            // Hidden by indicatif itself when stderr is not a terminal.
+            let bar = ProgressBar::with_draw_target(
+                Some(self.total as u64),
+                ProgressDrawTarget::stderr(),
+            );
+            if let Ok(style) = ProgressStyle::with_template(TEMPLATE) {
+                bar.set_style(style.progress_chars("#> "));
+            }
+            bar.set_message(self.unit);
+            self.bar = Some(bar);
         }
-        let percent = done * 100 / self.total.max(1);
-        if self.shown != Some(percent) {
-            self.shown = Some(percent);
-            let mut err = std::io::stderr();
-            let _ = write!(err, "\r{done}/{} {} ({percent}%)", self.total, self.unit);
-            let _ = err.flush();
+        if let Some(bar) = &self.bar {
+            bar.set_position(done as u64);
         }
     }
 
-    /// Clears the progress line, if one was drawn.
+    /// Clears the bar, if one was drawn.
     pub fn finish(&mut self) {
-        if self.shown.is_some() {
-            let _ = write!(std::io::stderr(), "\r\x1b[K");
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
         }
     }
 }
