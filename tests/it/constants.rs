@@ -11,6 +11,8 @@ use serde_json::Value;
 use std::collections::HashMap;
 use std::f64::consts::PI;
 
+type Vector = nalgebra::Vector3<f64>;
+
 /// A joint as its robot file states it, in metres and radians.
 #[derive(Debug)]
 struct FileJoint {
@@ -123,34 +125,33 @@ fn stated_axis_relations_hold_in_the_generated_jacobian() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// A joint axis in the chain's base frame: a direction and a point on it (for a slide, its
-/// direction and no point).
+/// A joint axis in the chain's base frame: its unit direction and a point on it (for a slide,
+/// no point).
 #[derive(Clone, Copy, Debug)]
 struct Axis {
-    direction: [f64; 3],
-    point: Option<[f64; 3]>,
+    direction: Vector,
+    point: Option<Vector>,
 }
 
 /// The joint axes at `q`, from the generated Jacobian's columns `[v; ω]` and the tip position
 /// `p`: a revolute column has `v = ω × (p − o)`, so `o = p + ω × v` is on the axis.
 fn axes(chain: &GeneratedConstants, q: &[f64]) -> Vec<Axis> {
     let tip = (chain.fk)(q);
-    let p = [tip[0][3], tip[1][3], tip[2][3]];
+    let p = Vector::new(tip[0][3], tip[1][3], tip[2][3]);
     (chain.jacobian)(q)
         .iter()
         .zip(chain.revolute)
         .map(|(column, &revolute)| {
-            let v = [column[0], column[1], column[2]];
-            let w = [column[3], column[4], column[5]];
+            let v = Vector::new(column[0], column[1], column[2]);
+            let w = Vector::new(column[3], column[4], column[5]);
             if revolute {
-                let wv = cross(w, v);
                 Axis {
-                    direction: w,
-                    point: Some([p[0] + wv[0], p[1] + wv[1], p[2] + wv[2]]),
+                    direction: w.normalize(),
+                    point: Some(p + w.cross(&v)),
                 }
             } else {
                 Axis {
-                    direction: v,
+                    direction: v.normalize(),
                     point: None,
                 }
             }
@@ -188,10 +189,7 @@ fn check_clause(
     if clause.contains("are parallel") {
         for at in axes {
             for pair in joints.windows(2) {
-                let angle = norm(cross(
-                    unit(at[pair[0]].direction),
-                    unit(at[pair[1]].direction),
-                ));
+                let angle = at[pair[0]].direction.cross(&at[pair[1]].direction).norm();
                 if angle > slack {
                     return Err(format!("axes {pair:?} are {angle:e} rad apart"));
                 }
@@ -203,10 +201,10 @@ fn check_clause(
         // "joint 1 (x) is not parallel to them[, nor is joint 5 (y)]", after a parallel group.
         let group = parallel_group(chain)?;
         for &joint in &joints {
-            let angle = norm(cross(
-                unit(axes[0][joint].direction),
-                unit(axes[0][group].direction),
-            ));
+            let angle = axes[0][joint]
+                .direction
+                .cross(&axes[0][group].direction)
+                .norm();
             if angle < 1e-6 {
                 return Err(format!(
                     "joint {} is parallel to joint {}",
@@ -247,10 +245,10 @@ fn check_clause(
         let normal = bracketed(normal)?;
         for at in axes {
             for &joint in &joints {
-                let d = unit(at[joint].direction);
+                let d = at[joint].direction;
                 let off = match chain.revolute[joint] {
-                    true => norm(cross(d, normal)),
-                    false => dot(d, normal).abs(),
+                    true => d.cross(&normal).norm(),
+                    false => d.dot(&normal).abs(),
                 };
                 if off > slack {
                     return Err(format!("joint {} leaves the plane by {off:e}", joint + 1));
@@ -263,7 +261,7 @@ fn check_clause(
         let direction = bracketed(direction)?;
         for at in axes {
             for &joint in &joints {
-                let off = norm(cross(unit(at[joint].direction), direction));
+                let off = at[joint].direction.cross(&direction).norm();
                 if off > slack {
                     return Err(format!("joint {} is {off:e} rad off", joint + 1));
                 }
@@ -366,8 +364,9 @@ fn check_task(chain: &GeneratedConstants, configurations: &[Vec<f64>]) -> Result
     {
         let normal = bracketed(normal)?;
         for row in &task.rows[..task.count] {
-            let (linear, angular) = ([row[0], row[1], row[2]], [row[3], row[4], row[5]]);
-            if dot(linear, normal).abs() > 1e-12 || norm(cross(angular, normal)) > 1e-12 {
+            let linear = Vector::new(row[0], row[1], row[2]);
+            let angular = Vector::new(row[3], row[4], row[5]);
+            if linear.dot(&normal).abs() > 1e-12 || angular.cross(&normal).norm() > 1e-12 {
                 return Err(format!(
                     "row {row:?} is not in the plane normal to {normal:?}"
                 ));
@@ -378,18 +377,17 @@ fn check_task(chain: &GeneratedConstants, configurations: &[Vec<f64>]) -> Result
 }
 
 /// The point nearest to every line in the least-squares sense, and its largest distance to one.
-fn common_point(lines: &[Axis]) -> Result<([f64; 3], f64), String> {
+fn common_point(lines: &[Axis]) -> Result<(Vector, f64), String> {
     let mut a = nalgebra::Matrix3::zeros();
-    let mut b = nalgebra::Vector3::zeros();
+    let mut b = Vector::zeros();
     for line in lines {
-        let origin = nalgebra::Vector3::from(line.point.ok_or("a slide has no point")?);
-        let d = nalgebra::Vector3::from(unit(line.direction));
+        let origin = line.point.ok_or("a slide has no point")?;
+        let d = line.direction;
         let projector = nalgebra::Matrix3::identity() - d * d.transpose();
         a += projector;
         b += projector * origin;
     }
-    let x = a.try_inverse().ok_or("parallel axes do not meet")? * b;
-    let point = [x.x, x.y, x.z];
+    let point = a.try_inverse().ok_or("parallel axes do not meet")? * b;
     let mut worst = 0.0_f64;
     for line in lines {
         worst = worst.max(distance_to_line(point, *line)?);
@@ -397,13 +395,13 @@ fn common_point(lines: &[Axis]) -> Result<([f64; 3], f64), String> {
     Ok((point, worst))
 }
 
-fn distance_to_line(point: [f64; 3], axis: Axis) -> Result<f64, String> {
+fn distance_to_line(point: Vector, axis: Axis) -> Result<f64, String> {
     let origin = axis.point.ok_or("a slide has no point")?;
-    Ok(norm(cross(sub(point, origin), unit(axis.direction))))
+    Ok((point - origin).cross(&axis.direction).norm())
 }
 
 /// The three numbers after the first `[`.
-fn bracketed(text: &str) -> Result<[f64; 3], String> {
+fn bracketed(text: &str) -> Result<Vector, String> {
     let inside = text
         .split('[')
         .nth(1)
@@ -413,7 +411,10 @@ fn bracketed(text: &str) -> Result<[f64; 3], String> {
         .split(',')
         .map(|t| t.trim().parse::<f64>().map_err(|e| e.to_string()))
         .collect::<Result<_, _>>()?;
-    numbers.try_into().map_err(|_| "not three numbers".into())
+    match numbers[..] {
+        [x, y, z] => Ok(Vector::new(x, y, z)),
+        _ => Err("not three numbers".into()),
+    }
 }
 
 /// The joints of a robot file by name, in metres and radians.
@@ -543,29 +544,4 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
         (Some(a), Some(b)) => a == b || (a - b).abs() <= 1e-12 * a.abs().max(1.0),
         _ => false,
     }
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-
-fn unit(a: [f64; 3]) -> [f64; 3] {
-    let n = norm(a);
-    [a[0] / n, a[1] / n, a[2] / n]
 }

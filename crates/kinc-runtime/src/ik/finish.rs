@@ -2,10 +2,11 @@
 //! needed, brought within the joint limits, and kept once each.
 
 use super::limits::{within_limits, within_limits_by};
+use super::nullspace::lost_rank;
 use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
-use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, RANK, SINGULAR_DUPLICATE};
+use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, SINGULAR_DUPLICATE};
 use crate::subproblem::wrap;
 use nalgebra::SMatrix;
 
@@ -53,7 +54,7 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         // A candidate flagged by its subproblems (a degenerate case, a double root, or a
         // least-squares answer that refinement turned into a solution) is singular only if the
         // task Jacobian at the solution has lost rank.
-        let singular = singular && !well_conditioned(&q, chain);
+        let singular = singular && lost_rank(&(chain.jacobian)(&q), chain.task, chain.hold);
         // A double root (full stretch) or an exact singularity's representatives, refined from
         // two candidates on a rank-deficient Jacobian, meet only to about the square root of
         // rounding: there they are one solution within `SINGULAR_DUPLICATE`.
@@ -83,41 +84,6 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
             return;
         }
     }
-}
-
-/// Whether the task Jacobian at `q` has full rank with room to spare: its smallest singular
-/// value above 1e-6 of the largest ([`RANK`]), with the position rows divided by the chain's
-/// reach at `q` (the largest lever arm of a joint), so that metres and radians weigh alike
-/// whatever the robot's size.
-fn well_conditioned<const N: usize, F, J>(q: &[f64; N], chain: &ExactChain<'_, N, F, J>) -> bool
-where
-    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
-    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
-{
-    let mut j = (chain.jacobian)(q);
-    let reach = (0..N)
-        .map(|c| j.fixed_view::<3, 1>(0, c).norm())
-        .fold(0.0, f64::max);
-    if reach > 0.0 {
-        j.fixed_rows_mut::<3>(0).scale_mut(1.0 / reach);
-    }
-    let count = chain.task.count;
-    let mut rows = SMatrix::<f64, 6, N>::zeros();
-    for (r, row) in chain.task.rows[..count].iter().enumerate() {
-        for c in 0..N {
-            if chain.hold != Some(c) {
-                rows[(r, c)] = (0..6).map(|k| row[k] * j[(k, c)]).sum();
-            }
-        }
-    }
-    let free = N - usize::from(chain.hold.is_some());
-    let rank_needed = count.min(free);
-    // The eigenvalues of J·Jᵀ (6×6 whatever N) are the squared singular values of J.
-    let jjt: nalgebra::Matrix6<f64> = rows * rows.transpose();
-    let mut sorted: [f64; 6] = jjt.symmetric_eigenvalues().into();
-    sorted.sort_unstable_by(|a: &f64, b: &f64| b.total_cmp(a));
-    // Without joints (or a task) there is no direction to lose.
-    rank_needed == 0 || sorted[rank_needed - 1] > RANK * sorted[0].max(f64::MIN_POSITIVE)
 }
 
 /// Whether every entry of `actual` that the task constrains matches `target` within [`EXACT`]

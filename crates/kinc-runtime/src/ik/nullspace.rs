@@ -6,6 +6,7 @@
 //! uses the same fixed-size 6×6 algebra and nothing allocates.
 
 use super::task::Task;
+use crate::__private::tolerance::RANK;
 use nalgebra::{Matrix6, SMatrix, SVector, SymmetricEigen};
 
 /// A configuration is singular when the task Jacobian's smallest singular value is below this
@@ -86,30 +87,45 @@ pub fn is_singular<const N: usize>(a: &SMatrix<f64, 6, N>, task: &Task) -> bool 
     smallest <= SINGULAR * largest
 }
 
-/// Whether the task Jacobian `a` has lost rank: fewer than `min(task rows, joints)` singular
-/// values above [`SINGULAR`] times the largest, with `joints` the columns that move (a held
-/// joint's column is zero). A chain shorter than its task (a 4-DOF arm given whole poses) is
-/// singular only where it loses one of its own directions; a chain without joints never is.
+/// Whether a solution is singular: the task rows of the geometric `jacobian` (without the
+/// column of the held joint `hold`) have fewer than `min(task rows, joints that move)` singular
+/// values above 1e-6 of the largest ([`RANK`] on their squares), with the position rows divided
+/// by the chain's reach at the solution (its largest lever arm), so that metres and radians
+/// weigh alike whatever the robot's size. A chain shorter than its task (a 4-DOF arm given
+/// whole poses) is singular only where it loses one of its own directions; a chain without
+/// joints never is. The plain solve and run-time requests both flag solutions with it.
 ///
 /// ```
 /// use kinc_runtime::ik::{Task, nullspace::lost_rank};
-/// let mut a = nalgebra::SMatrix::<f64, 6, 2>::zeros();
-/// a[(0, 0)] = 2.0;
-/// a[(1, 1)] = 0.5;
+/// let mut j = nalgebra::SMatrix::<f64, 6, 2>::zeros();
+/// j[(0, 0)] = 2.0;
+/// j[(1, 1)] = 0.5;
 /// // Two joints for a three-row task: both of their directions are there.
-/// assert!(!lost_rank(&a, &Task::POSITION, 2));
-/// a[(1, 1)] = 0.0;
-/// assert!(lost_rank(&a, &Task::POSITION, 2));
+/// assert!(!lost_rank(&j, &Task::POSITION, None));
+/// j[(1, 1)] = 0.0;
+/// assert!(lost_rank(&j, &Task::POSITION, None));
 /// ```
-pub fn lost_rank<const N: usize>(a: &SMatrix<f64, 6, N>, task: &Task, joints: usize) -> bool {
-    let rank = task.count.min(joints);
-    if rank == 0 {
+pub fn lost_rank<const N: usize>(
+    jacobian: &SMatrix<f64, 6, N>,
+    task: &Task,
+    hold: Option<usize>,
+) -> bool {
+    let mut j = *jacobian;
+    let reach = (0..N)
+        .map(|c| j.fixed_view::<3, 1>(0, c).norm())
+        .fold(0.0, f64::max);
+    if reach > 0.0 {
+        j.fixed_rows_mut::<3>(0).scale_mut(1.0 / reach);
+    }
+    let rank_needed = task.count.min(N - usize::from(hold.is_some()));
+    if rank_needed == 0 {
         return false;
     }
-    let mut values: [f64; 6] = SymmetricEigen::new(a * a.transpose()).eigenvalues.into();
-    values.sort_unstable_by(|x, y| y.total_cmp(x));
-    // Squared singular values: compare with the square of the ratio.
-    values[rank - 1].max(0.0) <= SINGULAR * SINGULAR * values[0]
+    let rows = task_jacobian(&j, task, hold);
+    // The eigenvalues of A·Aᵀ (6×6 whatever N) are the squared singular values of A.
+    let mut sorted: [f64; 6] = (rows * rows.transpose()).symmetric_eigenvalues().into();
+    sorted.sort_unstable_by(|a, b| b.total_cmp(a));
+    sorted[rank_needed - 1] <= RANK * sorted[0].max(f64::MIN_POSITIVE)
 }
 
 /// The part of the joint motion `dq` that does not move the task to first order: `dq` minus

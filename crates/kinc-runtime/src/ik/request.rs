@@ -427,8 +427,7 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
 
     /// Whether the task Jacobian at `q` has lost rank.
     fn is_singular_at(&self, q: &[f64; N]) -> bool {
-        let a = task_jacobian(&self.chain.jacobian(q), &self.task, self.hold);
-        lost_rank(&a, &self.task, N - usize::from(self.hold.is_some()))
+        lost_rank(&self.chain.jacobian(q), &self.task, self.hold)
     }
 
     /// Adds `q` to `out` if it is within the limits and not there yet.
