@@ -81,6 +81,35 @@ pub(crate) struct Goal {
     last_axis: Vector3<f64>,
 }
 
+/// Subproblem 3's part of the four branches at one search angle.
+struct Reach {
+    /// The search joint's angle.
+    search: Turn,
+    /// `Y − O`: where the shoulder pair must turn the wrist point, from the shoulder.
+    target: Vector3<f64>,
+    /// The wrist point from the third position joint's axis point.
+    p: Vector3<f64>,
+    /// Subproblem 3's margin (negative when it has no real solution).
+    margin: f64,
+    /// The third position joint's two solutions.
+    third: [Turn; 2],
+}
+
+/// Subproblem 2's part of two branches: the shoulder pair's two solutions, `in_plane ±
+/// across`.
+struct ShoulderPair {
+    /// The third position joint's angle.
+    third: Turn,
+    /// The wrist point turned by the third position joint, from the shoulder.
+    moved: Vector3<f64>,
+    /// The common point's part in the plane of the two shoulder axes.
+    in_plane: Vector3<f64>,
+    /// Its part across that plane (along `h1 × h2`).
+    across: Vector3<f64>,
+    /// Both subproblems' margin (see [`Value`]).
+    margin: f64,
+}
+
 /// The geometry in vector form, derived once per call from the constant table.
 pub(crate) struct Geometry {
     h: [Vector3<f64>; 6],
@@ -144,9 +173,9 @@ impl Geometry {
         }
     }
 
-    /// The first four joints' angles on each of the four branches at search angle `t`, with
-    /// each branch's margin (see [`Value`]).
-    pub(crate) fn position(&self, goal: &Goal, t: Turn) -> [([Turn; 4], f64); 4] {
+    /// What the four branches at search angle `t` share: subproblem 3's two solutions for
+    /// the third position joint.
+    fn reach(&self, goal: &Goal, t: Turn) -> Reach {
         let a = first_position_joint(self.search);
         let (x, y) = match self.search {
             Search::Fourth => (
@@ -159,7 +188,7 @@ impl Geometry {
             ),
         };
         let o = self.shoulder;
-        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let h3 = &self.h[a + 2];
         let c3 = self.c[a + 2];
         // Subproblem 3: the third position joint sets the wrist point's distance from O.
         let p = x - c3;
@@ -181,70 +210,122 @@ impl Geometry {
         } else {
             (Turn::ZERO, 2.0)
         };
-        let margin3 = 1.0 - cosine * cosine;
         let cd = cosine.clamp(-1.0, 1.0);
         let sd = math::sqrt((1.0 - cd * cd).max(0.0));
-        let third = [
-            Turn {
-                c: phi.c * cd - phi.s * sd,
-                s: phi.s * cd + phi.c * sd,
-            },
-            Turn {
-                c: phi.c * cd + phi.s * sd,
-                s: phi.s * cd - phi.c * sd,
-            },
-        ];
+        Reach {
+            search: t,
+            target: y - o,
+            p,
+            margin: 1.0 - cosine * cosine,
+            third: [
+                Turn {
+                    c: phi.c * cd - phi.s * sd,
+                    s: phi.s * cd + phi.c * sd,
+                },
+                Turn {
+                    c: phi.c * cd + phi.s * sd,
+                    s: phi.s * cd - phi.c * sd,
+                },
+            ],
+        }
+    }
+
+    /// Subproblem 2 for the third position joint's solution `i`: where the shoulder pair
+    /// turns the wrist point, for branches `2i` and `2i + 1` (its two solutions).
+    fn shoulder_pair(&self, reach: &Reach, i: usize) -> ShoulderPair {
+        let a = first_position_joint(self.search);
+        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let (c3, o, target) = (self.c[a + 2], self.shoulder, &reach.target);
         // Subproblem 2: R(h1, θ1)·R(h2, θ2)·(U − O) = Y − O.
-        let target = y - o;
         let c12 = h1.dot(h2);
         let cross = h1.cross(h2);
         let sin2 = cross.norm_squared();
-        let mut out = [([Turn::ZERO; 4], -1.0); 4];
-        for (i, t3) in third.iter().enumerate() {
-            let moved = c3 + rotate(h3, *t3, &p) - o;
-            let (a1, a2) = (h1.dot(&target), h2.dot(&moved));
-            let alpha = (a1 - c12 * a2) / sin2;
-            let beta = (a2 - c12 * a1) / sin2;
-            let in_plane = h1 * alpha + h2 * beta;
-            let radius = 0.5 * (target.norm_squared() + moved.norm_squared());
-            let gamma2 = (radius - in_plane.norm_squared()) / sin2;
-            let margin2 = gamma2 * sin2 / radius.max(f64::MIN_POSITIVE);
-            let gamma = math::sqrt(gamma2.max(0.0));
-            for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
-                let common = in_plane + cross * (sign * gamma);
-                let t2 = turn_onto(h2, &moved, &common);
-                let t1 = turn_onto(h1, &common, &target);
-                let mut turns = [Turn::ZERO; 4];
-                let search_index = 3 - 3 * a; // 3 when a = 0, 0 when a = 1
-                turns[search_index] = t;
-                turns[a] = t1;
-                turns[a + 1] = t2;
-                turns[a + 2] = *t3;
-                out[2 * i + j] = (turns, margin3.min(margin2));
+        let moved = c3 + rotate(h3, reach.third[i], &reach.p) - o;
+        let (a1, a2) = (h1.dot(target), h2.dot(&moved));
+        let alpha = (a1 - c12 * a2) / sin2;
+        let beta = (a2 - c12 * a1) / sin2;
+        let in_plane = h1 * alpha + h2 * beta;
+        let radius = 0.5 * (target.norm_squared() + moved.norm_squared());
+        let gamma2 = (radius - in_plane.norm_squared()) / sin2;
+        ShoulderPair {
+            third: reach.third[i],
+            moved,
+            in_plane,
+            across: cross * math::sqrt(gamma2.max(0.0)),
+            margin: reach
+                .margin
+                .min(gamma2 * sin2 / radius.max(f64::MIN_POSITIVE)),
+        }
+    }
+
+    /// The first four joints' angles of one of `pair`'s two branches (`sign` ±1).
+    fn turns(&self, reach: &Reach, pair: &ShoulderPair, sign: f64) -> [Turn; 4] {
+        let a = first_position_joint(self.search);
+        let (h1, h2) = (&self.h[a], &self.h[a + 1]);
+        let common = pair.in_plane + pair.across * sign;
+        let mut turns = [Turn::ZERO; 4];
+        let search_index = 3 - 3 * a; // 3 when a = 0, 0 when a = 1
+        turns[search_index] = reach.search;
+        turns[a] = turn_onto(h1, &common, &reach.target);
+        turns[a + 1] = turn_onto(h2, &pair.moved, &common);
+        turns[a + 2] = pair.third;
+        turns
+    }
+
+    /// The sign of subproblem 2's solution on `branch`.
+    fn sign(branch: usize) -> f64 {
+        if branch.is_multiple_of(2) { 1.0 } else { -1.0 }
+    }
+
+    /// The first four joints' angles of `branch` at search angle `t`.
+    fn position(&self, goal: &Goal, t: Turn, branch: usize) -> ([Turn; 4], f64) {
+        let reach = self.reach(goal, t);
+        let pair = self.shoulder_pair(&reach, branch / 2);
+        (self.turns(&reach, &pair, Self::sign(branch)), pair.margin)
+    }
+
+    /// A branch's error from its first four joints' angles.
+    fn error(&self, goal: &Goal, turns: &[Turn; 4]) -> f64 {
+        let mut v = self.h[4];
+        for k in (0..4).rev() {
+            v = rotate(&self.h[k], turns[k], &v);
+        }
+        v.dot(&goal.last_axis) - self.wrist_cosine
+    }
+
+    /// Every branch's value at search angle `t`.
+    pub(crate) fn values(&self, goal: &Goal, t: f64) -> [Value; 4] {
+        let reach = self.reach(goal, Turn::of(t));
+        let mut out = [Value {
+            error: 0.0,
+            margin: 0.0,
+        }; 4];
+        for i in 0..2 {
+            let pair = self.shoulder_pair(&reach, i);
+            for (j, value) in out[2 * i..2 * i + 2].iter_mut().enumerate() {
+                let turns = self.turns(&reach, &pair, Self::sign(j));
+                *value = Value {
+                    error: self.error(goal, &turns),
+                    margin: pair.margin,
+                };
             }
         }
         out
     }
 
-    /// Every branch's value at search angle `t`.
-    pub(crate) fn values(&self, goal: &Goal, t: f64) -> [Value; 4] {
-        let position = self.position(goal, Turn::of(t));
-        position.map(|(turns, margin)| {
-            let mut v = self.h[4];
-            for k in (0..4).rev() {
-                v = rotate(&self.h[k], turns[k], &v);
-            }
-            Value {
-                error: v.dot(&goal.last_axis) - self.wrist_cosine,
-                margin,
-            }
-        })
+    /// Branch `branch`'s value at search angle `t`.
+    pub(crate) fn branch_value(&self, goal: &Goal, t: f64, branch: usize) -> Value {
+        let (turns, margin) = self.position(goal, Turn::of(t), branch);
+        Value {
+            error: self.error(goal, &turns),
+            margin,
+        }
     }
 
     /// All six angles of `branch` at search angle `t` (the wrist pair from the remaining
     /// rotation).
     pub(crate) fn angles(&self, goal: &Goal, t: f64, branch: usize) -> [Turn; 6] {
-        let (turns, _) = self.position(goal, Turn::of(t))[branch];
+        let (turns, _) = self.position(goal, Turn::of(t), branch);
         // M = (R₀R₁R₂R₃)ᵀ·rotation = R₄R₅.
         let mut m = goal.rotation;
         for (k, turn) in turns.iter().enumerate() {

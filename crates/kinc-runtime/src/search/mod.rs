@@ -75,6 +75,22 @@ pub struct OffsetWrist {
     pub outputs: [(usize, f64); 6],
 }
 
+/// The branch functions of one target.
+struct Branches<'a> {
+    geometry: &'a Geometry,
+    goal: &'a branches::Goal,
+}
+
+impl scan::Branches for Branches<'_> {
+    fn all(&self, t: f64) -> [branches::Value; scan::BRANCHES] {
+        self.geometry.values(self.goal, t)
+    }
+
+    fn one(&self, t: f64, b: usize) -> branches::Value {
+        self.geometry.branch_value(self.goal, t, b)
+    }
+}
+
 /// Candidates closer than this in every joint are pushed once (the caller deduplicates the
 /// polished solutions again; this only saves it work).
 const SAME_CANDIDATE: f64 = 1e-7;
@@ -97,7 +113,10 @@ pub fn offset_wrist<const CAP: usize>(
     }
     let geometry = Geometry::new(arm);
     let goal = geometry.goal(arm, &rotation, &position);
-    let f = |t: f64| geometry.values(&goal, t);
+    let f = Branches {
+        geometry: &geometry,
+        goal: &goal,
+    };
     scan::zeros(&f, &mut |t, branch, singular| {
         let turns = geometry.angles(&goal, t, branch);
         let mut q = [0.0; 6];

@@ -1,12 +1,22 @@
-//! Finding every zero of a few branch functions of one periodic variable: sample a grid,
-//! bracket sign changes (also against the boundary where a branch stops existing), probe
-//! near-tangent minima, and refine each bracket by the Illinois method.
+//! Finding every zero of a few branch functions of one periodic variable: sample a grid
+//! (finer in the steps next to the end of a branch's domain, where domains close and open
+//! again and roots pair up within a step), bracket sign changes (also against the boundary
+//! where a branch stops existing), probe near-tangent minima (also between the last sample
+//! and a branch's end), and refine each bracket by the Illinois method, following one branch
+//! at a time.
 
 use super::branches::Value;
 use core::f64::consts::{PI, TAU};
 
 /// Grid points over one turn of the search joint.
 pub(crate) const SAMPLES: usize = 256;
+
+/// A grid step next to a sample where some branch's margin is within this of zero is scanned
+/// again at [`REFINE`] times the resolution.
+const NEAR_END: f64 = 3e-3;
+
+/// The finer grid's points per grid step near a branch's end.
+const REFINE: usize = 8;
 
 /// Branches evaluated together at each search angle.
 pub(crate) const BRANCHES: usize = 4;
@@ -43,10 +53,18 @@ const BOUNDARY_STEPS: usize = 40;
 /// The Illinois method's iteration cap.
 const REFINE_STEPS: usize = 80;
 
+/// The branch functions of one search angle whose zeros the scan finds.
+pub(crate) trait Branches {
+    /// Every branch's value at search angle `t`.
+    fn all(&self, t: f64) -> [Value; BRANCHES];
+    /// Branch `b`'s value at `t` alone (refinement follows one branch, at a third of the cost).
+    fn one(&self, t: f64, b: usize) -> Value;
+}
+
 /// Calls `found(t, branch, singular)` for every zero `t` of every branch of `f`.
 pub(crate) fn zeros<F>(f: &F, found: &mut impl FnMut(f64, usize, bool))
 where
-    F: Fn(f64) -> [Value; BRANCHES],
+    F: Branches,
 {
     let step = TAU / SAMPLES as f64;
     let at = |k: usize| -PI + step * k as f64;
@@ -55,40 +73,92 @@ where
         margin: -1.0,
     }; BRANCHES]; SAMPLES];
     for (k, g) in grid.iter_mut().enumerate() {
-        *g = f(at(k));
+        *g = f.all(at(k));
     }
-    #[expect(
-        clippy::needless_range_loop,
-        reason = "each branch reads several neighbouring grid rows"
-    )]
-    for b in 0..BRANCHES {
-        for k in 0..SAMPLES {
-            let next = (k + 1) % SAMPLES;
-            let (lo, hi) = (at(k), at(k) + step);
-            let (u, v) = (grid[k][b], grid[next][b]);
-            match (u.margin >= 0.0, v.margin >= 0.0) {
-                (true, true) => {
-                    if crosses(u.error, v.error) {
-                        found(illinois(f, b, lo, hi, u.error, v.error), b, false);
-                    } else {
-                        let prev = grid[(k + SAMPLES - 1) % SAMPLES][b];
-                        if prev.margin >= 0.0 && dips(prev.error, u.error, v.error) {
-                            let e = [prev.error, u.error, v.error];
-                            tangent(f, b, [lo - step, lo, hi], e, found);
-                        }
-                    }
+    let sample = |k: usize| (at(k), grid[k % SAMPLES]);
+    for k in 0..SAMPLES {
+        let (before, start, end) = (sample(k + SAMPLES - 1), sample(k), sample(k + 1));
+        let (before, end) = ((start.0 - step, before.1), (start.0 + step, end.1));
+        // Near a branch's end its domain can close and open again, and its roots pair up,
+        // within a grid step: there the step is scanned at a finer grid.
+        let near = |b: usize| near_end(&start.1[b]) || near_end(&end.1[b]);
+        let mut points = None;
+        for b in 0..BRANCHES {
+            let probe = |(t, values): (f64, [Value; BRANCHES])| Probe::at(t, values[b]);
+            if !near(b) {
+                interval(f, b, [before, start, end].map(probe), found);
+                continue;
+            }
+            let points = points.get_or_insert_with(|| {
+                let fine = step / REFINE as f64;
+                let mut points = [before; REFINE + 2];
+                points[1] = start;
+                points[REFINE + 1] = end;
+                for (i, point) in points.iter_mut().enumerate().take(REFINE + 1).skip(2) {
+                    let t = start.0 + fine * (i - 1) as f64;
+                    *point = (t, f.all(t));
                 }
-                (true, false) => boundary(f, b, lo, hi, u.error, found),
-                (false, true) => boundary(f, b, hi, lo, v.error, found),
-                (false, false) => {
-                    let prev = grid[(k + SAMPLES - 1) % SAMPLES][b];
-                    let m = [prev.margin, u.margin, v.margin];
-                    if m[1] > -ISLAND && m[1] > m[0] && m[1] >= m[2] {
-                        island(f, b, [lo - step, lo, hi], m, found);
-                    }
-                }
+                points
+            });
+            for window in points.windows(3) {
+                interval(f, b, [window[0], window[1], window[2]].map(probe), found);
             }
         }
+    }
+}
+
+/// Whether a branch is this close to the end of its domain (or just beyond it).
+fn near_end(value: &Value) -> bool {
+    value.margin.abs() < NEAR_END
+}
+
+/// Every root of branch `b` between `u` and `v` (neighbouring samples, `prev` the one before
+/// `u`): a sign change, a dip that hides two, a domain boundary, or an island of the domain.
+fn interval<F>(f: &F, b: usize, [prev, u, v]: [Probe; 3], found: &mut impl FnMut(f64, usize, bool))
+where
+    F: Branches,
+{
+    match (u.inside(), v.inside()) {
+        (true, true) => {
+            if crosses(u.value.error, v.value.error) {
+                let root = illinois(f, b, u.t, v.t, u.value.error, v.value.error);
+                found(root, b, false);
+            } else {
+                dip(f, b, [prev, u, v], found);
+            }
+        }
+        (true, false) => {
+            let edge = boundary(f, b, u, v.t, found);
+            dip(f, b, [prev, u, edge], found);
+        }
+        (false, true) => {
+            boundary(f, b, v, u.t, found);
+        }
+        (false, false) => {
+            let m = [prev.value.margin, u.value.margin, v.value.margin];
+            if m[1] > -ISLAND && m[1] > m[0] && m[1] >= m[2] {
+                island(f, b, [prev.t, u.t, v.t], m, found);
+            }
+        }
+    }
+}
+
+/// Near grid point `u` (inside the branch's domain) with its neighbours `prev` and `next`: a
+/// same-signed dip of `|error|` at `u` may hide two roots between the neighbours. A neighbour
+/// outside the domain is replaced by the domain's boundary between it and `u` (where a
+/// branch ends, it often turns back towards zero within one grid step).
+fn dip<F>(f: &F, b: usize, [prev, u, next]: [Probe; 3], found: &mut impl FnMut(f64, usize, bool))
+where
+    F: Branches,
+{
+    let prev = if prev.inside() {
+        prev
+    } else {
+        edge(f, b, u, prev.t)
+    };
+    if dips(prev.value.error, u.value.error, next.value.error) {
+        let e = [prev.value.error, u.value.error, next.value.error];
+        tangent(f, b, [prev.t, u.t, next.t], e, found);
     }
 }
 
@@ -105,7 +175,7 @@ fn dips(a: f64, b: f64, c: f64) -> bool {
 /// Illinois modification: superlinear, and never leaves the bracket).
 fn illinois<F>(f: &F, b: usize, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> f64
 where
-    F: Fn(f64) -> [Value; BRANCHES],
+    F: Branches,
 {
     let mut side = 0i8;
     for _ in 0..REFINE_STEPS {
@@ -116,7 +186,7 @@ where
         if !t.is_finite() || (t - lo) * (t - hi) > 0.0 {
             t = 0.5 * (lo + hi);
         }
-        let ft = f(t)[b].error;
+        let ft = f.one(t, b).error;
         if ft.abs() <= 1e-16 {
             return t;
         }
@@ -139,25 +209,16 @@ where
     if flo.abs() < fhi.abs() { lo } else { hi }
 }
 
-/// Between a sample `inside` a branch's domain and one outside: locate the boundary, and
-/// bracket every root between `inside` and it.
-fn boundary<F>(
-    f: &F,
-    b: usize,
-    inside: f64,
-    outside: f64,
-    e: f64,
-    found: &mut impl FnMut(f64, usize, bool),
-) where
-    F: Fn(f64) -> [Value; BRANCHES],
+/// The boundary of a branch's domain between a sample `inside` it and the search angle
+/// `outside` (outside it): the last point inside, to [`WIDTH`].
+fn edge<F>(f: &F, b: usize, inside: Probe, outside: f64) -> Probe
+where
+    F: Branches,
 {
     // The margin crosses zero linearly at the boundary: regula falsi (Illinois) on it.
-    let (mut a, mut z) = (inside, outside);
-    let mut edge = Value {
-        error: e,
-        margin: f(a)[b].margin,
-    };
-    let mut outer = f(z)[b].margin;
+    let (mut a, mut z) = (inside.t, outside);
+    let mut edge = inside.value;
+    let mut outer = f.one(z, b).margin;
     let mut side = 0i8;
     for _ in 0..BOUNDARY_STEPS {
         if (z - a).abs() <= WIDTH {
@@ -167,7 +228,7 @@ fn boundary<F>(
         if !m.is_finite() || (m - a) * (m - z) >= 0.0 {
             m = 0.5 * (a + z);
         }
-        let v = f(m)[b];
+        let v = f.one(m, b);
         if v.margin >= 0.0 {
             a = m;
             edge = v;
@@ -184,21 +245,35 @@ fn boundary<F>(
             side = -1;
         }
     }
+    Probe::at(a, edge)
+}
+
+/// Between a sample `inside` a branch's domain and the search angle `outside` (outside it):
+/// locate the boundary ([`edge`]), bracket every root between `inside` and it, and return the
+/// boundary point.
+fn boundary<F>(
+    f: &F,
+    b: usize,
+    inside: Probe,
+    outside: f64,
+    found: &mut impl FnMut(f64, usize, bool),
+) -> Probe
+where
+    F: Branches,
+{
+    let end = edge(f, b, inside, outside);
     // Near the boundary a branch varies like the square root of the distance to it, and can
     // cross zero twice between the boundary and the inside sample: sample evenly in that
     // root (densely near the boundary) and bracket every sign change.
-    let mut previous = (a, edge.error);
+    let mut previous = (end.t, end.value.error);
     let mut crossed = false;
     for k in 1..=BOUNDARY_SAMPLES {
         let s = k as f64 / BOUNDARY_SAMPLES as f64;
-        let t = a + (inside - a) * s * s;
+        let t = end.t + (inside.t - end.t) * s * s;
         let value = if k == BOUNDARY_SAMPLES {
-            Value {
-                error: e,
-                margin: 0.0,
-            }
+            inside.value
         } else {
-            f(t)[b]
+            f.one(t, b)
         };
         if value.margin < 0.0 {
             continue;
@@ -213,17 +288,29 @@ fn boundary<F>(
         }
         previous = (t, value.error);
     }
-    if !crossed && edge.error.abs() <= TANGENT {
-        found(a, b, true);
+    if !crossed && end.value.error.abs() <= TANGENT {
+        found(end.t, b, true);
     }
+    end
 }
 
-/// A point probed by [`descend`]: its search angle, value and key.
+/// A branch's value at one search angle (a grid point, a boundary, or a point probed by
+/// [`descend`], which orders probes by `key`).
 #[derive(Clone, Copy)]
 struct Probe {
     t: f64,
     value: Value,
     key: f64,
+}
+
+impl Probe {
+    fn at(t: f64, value: Value) -> Probe {
+        Probe { t, value, key: 0.0 }
+    }
+
+    fn inside(&self) -> bool {
+        self.value.margin >= 0.0
+    }
 }
 
 /// Looks for the lowest `key` over the bracket `points` (its middle point below both ends),
@@ -239,7 +326,7 @@ fn descend<F>(
     stop: impl Fn(&Value) -> bool,
 ) -> Option<(Probe, bool)>
 where
-    F: Fn(f64) -> [Value; BRANCHES],
+    F: Branches,
 {
     let [mut a, mut m, mut z] = points;
     let curvature = a.key - 2.0 * m.key + z.key;
@@ -257,7 +344,7 @@ where
                 m.t + GOLDEN * (z.t - m.t)
             };
         }
-        let value = f(probe)[b];
+        let value = f.one(probe, b);
         let point = Probe {
             t: probe,
             value,
@@ -292,7 +379,7 @@ where
 /// is a double root.
 fn tangent<F>(f: &F, b: usize, t: [f64; 3], e: [f64; 3], found: &mut impl FnMut(f64, usize, bool))
 where
-    F: Fn(f64) -> [Value; BRANCHES],
+    F: Branches,
 {
     let side = if e[1] < 0.0 { -1.0 } else { 1.0 };
     let points = core::array::from_fn(|i| Probe {
@@ -334,7 +421,7 @@ fn island<F>(
     margins: [f64; 3],
     found: &mut impl FnMut(f64, usize, bool),
 ) where
-    F: Fn(f64) -> [Value; BRANCHES],
+    F: Branches,
 {
     let points = core::array::from_fn(|i| Probe {
         t: t[i],
@@ -346,8 +433,8 @@ fn island<F>(
     });
     match descend(f, b, points, |v| Some(-v.margin), |v| v.margin >= 0.0) {
         Some((inside, true)) => {
-            boundary(f, b, inside.t, t[0], inside.value.error, found);
-            boundary(f, b, inside.t, t[2], inside.value.error, found);
+            boundary(f, b, inside, t[0], found);
+            boundary(f, b, inside, t[2], found);
         }
         // An island that shrinks to a point (the elbow exactly at full stretch): a root there
         // is a double one, and refinement on the exact model decides.

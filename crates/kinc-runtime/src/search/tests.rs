@@ -2,6 +2,7 @@ extern crate std;
 
 use super::*;
 use crate::poe::IDENTITY;
+use core::f64::consts::TAU;
 use std::time::Instant;
 
 /// The FANUC CRX-10iA's geometry (its URDF): z, y, y, x, y, x axes; axes 4 and 5 meet, and
@@ -30,6 +31,32 @@ fn crx() -> OffsetWrist {
     }
 }
 
+/// The UFactory xArm 6 as kinc solves it (reversed: the search fixes its last joint), from
+/// `robots/xarm6.yaml`.
+fn xarm6() -> OffsetWrist {
+    let (y, z) = ([0.0, -1.0, 0.0], [0.0, 0.0, 1.0]);
+    OffsetWrist {
+        poe: Poe6 {
+            h: [z, y, z, y, y, [0.0, 0.0, -1.0]],
+            p: [
+                [0.0, 0.0, -0.097],
+                [-0.076, 0.0, 0.0],
+                [0.0; 3],
+                [-0.0775, 0.0, -0.3425],
+                [-0.0535, 0.0, 0.2845],
+                [0.0; 3],
+                [0.0, 0.0, 0.267],
+            ],
+            tip_rotation: [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]],
+        },
+        wrist: [-0.207, 0.0, -0.155],
+        shoulder: [-0.076, 0.0, -0.097],
+        search: Search::First,
+        invert_target: false,
+        outputs: [(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, 1.0), (5, 1.0)],
+    }
+}
+
 struct Lcg(u64);
 
 impl Lcg {
@@ -49,18 +76,23 @@ fn max_difference(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Recovery of random source configurations, every candidate that is a solution exact.
-fn recovery(arm: &OffsetWrist, trips: usize) -> (f64, f64) {
+/// Recovery of random source configurations (angles uniform over a turn, then changed by
+/// `sample`) among the candidates, before the caller's polish.
+fn recovery(arm: &OffsetWrist, trips: usize, sample: impl Fn(&mut [f64; 6])) -> (f64, f64) {
     let mut random = Lcg(7);
     let mut recovered = 0;
     let start = Instant::now();
     for _ in 0..trips {
-        let q: [f64; 6] = core::array::from_fn(|_| random.angle());
+        let mut q: [f64; 6] = core::array::from_fn(|_| random.angle());
+        sample(&mut q);
         let target = arm.poe.fk(&q);
         let mut found = Candidates::<6, 32>::new();
         offset_wrist(arm, &target, &mut found);
+        // A root at a branch's end is ill-conditioned (the branch varies like a square root
+        // there): its candidate can be 1e-9 off, and the caller's polish on the exact model
+        // makes it exact.
         let hit = found.as_slice().iter().any(|c| {
-            max_difference(&arm.poe.fk(c), &target) < 1e-10
+            max_difference(&arm.poe.fk(c), &target) < 1e-8
                 && c.iter()
                     .zip(&q)
                     .all(|(a, b)| crate::subproblem::wrap(a - b).abs() < 1e-6)
@@ -73,11 +105,22 @@ fn recovery(arm: &OffsetWrist, trips: usize) -> (f64, f64) {
 
 #[test]
 fn the_crx_geometry_recovers_random_configurations() {
-    let (rate, micros) = recovery(&crx(), 2_000);
+    let (rate, micros) = recovery(&crx(), 2_000, |_| {});
     std::eprintln!("search/offset-wrist (CRX-10iA): recovered {rate:.4}, {micros:.1} µs per call");
-    // The goal is 0.999; the grid scan still misses about one pose in 400 (close root pairs
-    // within one grid step, roots at a branch's domain boundary).
-    assert!(rate >= 0.995, "recovered {rate}");
+    assert!(rate >= 0.999, "recovered {rate}");
+}
+
+/// Near the stretched elbow (the xArm 6's joint 3 between -2.85 and -2.6 rad, within 0.2 rad
+/// of straight) the branches end within a grid step of their roots, and root pairs sit
+/// between the last grid point and a branch's end: the scan looks past the end for them.
+#[test]
+fn the_xarm_geometry_recovers_configurations_near_the_stretched_elbow() {
+    // The reversed chain's fourth joint is the xArm's joint 3, negated.
+    let (rate, micros) = recovery(&xarm6(), 4_000, |q| q[3] = 2.6 + 0.25 * (q[3] / TAU + 0.5));
+    std::eprintln!(
+        "search/offset-wrist (xArm 6, elbow near straight): recovered {rate:.4}, {micros:.1} µs per call"
+    );
+    assert!(rate >= 0.999, "recovered {rate}");
 }
 
 #[test]
