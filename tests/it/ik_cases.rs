@@ -500,7 +500,13 @@ fn a_chain_without_joints_solves_its_one_pose_with_the_empty_configuration() {
         .expect("one chain");
     assert_eq!(chain.dof(), 0);
     let analysis = Analysis::of(&chain);
-    assert_eq!(analysis.task, kinc_runtime::ik::Task::POSE);
+    // The whole pose, its positions measured against the weld's 0.22 m.
+    let length = analysis.task.length;
+    assert!((length - 0.05f64.sqrt()).abs() < 1e-12, "{length}");
+    assert_eq!(
+        analysis.task,
+        kinc_runtime::ik::Task::POSE.with_length(length)
+    );
     let solver = Solver::new(&chain, &analysis);
     let executor = kinc::ik::exec::Executor::new(&chain, &analysis).expect("executes");
     let interpreted = kinc::ik::Interpreted::<0>::new(&solver).expect("0 joints");

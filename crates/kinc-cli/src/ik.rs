@@ -11,7 +11,7 @@ use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
 use kinc::ik::Analysis;
-use kinc_runtime::ik::{FreeJoint, IkRequest, Solutions};
+use kinc_runtime::ik::{FreeJoint, IkRequest, Reach, Solutions};
 use serde::Serialize;
 use std::fmt;
 use std::path::PathBuf;
@@ -62,6 +62,12 @@ pub struct Args {
     /// across its range and refined to 1e-9.
     #[arg(long, conflicts_with = "poses")]
     free_intervals: bool,
+    /// For a pose out of reach (a 5-DOF arm given a full pose rounded to 0.1 mm, a point just
+    /// beyond the workspace): every solution of the nearest pose the chain reaches instead
+    /// (least squares over the task's components, in metres and radians), each with its error
+    /// against the pose asked for, flagged `nearest` in JSON.
+    #[arg(long)]
+    closest: bool,
     #[command(flatten)]
     format: FormatArg,
 }
@@ -105,6 +111,9 @@ struct IkReport {
     solutions: Vec<SolutionReport>,
     /// Whether more solutions than could be reported were found.
     truncated: bool,
+    /// Whether the pose is out of reach and the solutions are those of the nearest pose the
+    /// chain reaches (`--closest`).
+    nearest: bool,
     /// The pose components the chain's task uses and ignores.
     task: Components,
     /// What the pose asks for outside the task.
@@ -136,12 +145,19 @@ struct PoseLine {
     line: usize,
     solutions: Vec<SolutionReport>,
     truncated: bool,
+    nearest: bool,
 }
 
 /// Prints every IK solution of the pose, or of each pose of the file.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let (_, chain) = a.chain.load()?;
-    let (compiled, request) = Request::load(chain, &a.request)?;
+    let (compiled, mut request) = Request::load(chain, &a.request)?;
+    if a.closest {
+        request = Request::Full(FullRequest {
+            closest: true,
+            ..request.to_full()
+        });
+    }
     let (chain, analysis) = (&compiled.chain, &compiled.analysis);
     if a.free_intervals && analysis.free.is_none() {
         return Err(Failure::Usage(format!(
@@ -154,12 +170,13 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         let poses = poses::read(path)?;
         let mut progress = crate::progress::Progress::new(poses.len(), "poses");
         for (done, (line, target)) in poses.iter().enumerate() {
-            let (solutions, truncated) = request.solve(&solver, chain.dof(), target)?;
+            let found = request.solve(&solver, chain.dof(), target)?;
             let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
             let report = PoseLine {
                 line: *line,
-                solutions: reports(chain, analysis, &tip_target, &solutions),
-                truncated,
+                solutions: reports(chain, analysis, &tip_target, &found.solutions),
+                truncated: found.truncated,
+                nearest: found.nearest,
             };
             say!("{}", serde_json::to_string(&report).unwrap_or_default());
             progress.update(done + 1);
@@ -169,7 +186,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     }
     let target = poses::parse("--pose", a.pose.as_deref().unwrap_or_default())?;
     let tip_target = Frame::from_isometry(&request.tip_target(&target.to_isometry()));
-    let (solutions, truncated) = request.solve(&solver, chain.dof(), &target)?;
+    let found = request.solve(&solver, chain.dof(), &target)?;
     let names: Vec<String> = chain.variables.iter().map(|v| v.name.clone()).collect();
     let task_rows = &analysis.task.rows[..analysis.task.count];
     let full = request.to_full();
@@ -202,8 +219,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         },
         joints: names,
         method: analysis.method(),
-        truncated,
-        solutions: reports(chain, analysis, &tip_target, &solutions),
+        truncated: found.truncated,
+        nearest: found.nearest,
+        solutions: reports(chain, analysis, &tip_target, &found.solutions),
         task: Components::of(task_rows),
         warnings: pose_task::outside(task_rows, chain, &tip_target),
     };
@@ -255,10 +273,18 @@ pub struct FullRequest {
     limits: Vec<(usize, f64, f64)>,
     seed: Option<Vec<f64>>,
     free: FreeJoint,
+    closest: bool,
 }
 
-/// Solutions with their singular flags, and whether more were found than kept.
-type Found = (Vec<(Vec<f64>, bool)>, bool);
+/// What one request found.
+struct Found {
+    /// The solutions with their singular flags.
+    solutions: Vec<(Vec<f64>, bool)>,
+    /// Whether more were found than kept.
+    truncated: bool,
+    /// Whether they solve the nearest reachable pose instead of an unreachable one.
+    nearest: bool,
+}
 
 /// The most solutions one request reports (a sweep of a 7-DOF arm's free joint at 0.01 rad
 /// gives about 5000).
@@ -281,6 +307,7 @@ impl Request {
                 limits: Vec::new(),
                 seed: None,
                 free: FreeJoint::Value(free.unwrap_or(0.0)),
+                closest: false,
             },
             Request::Full(full) => full.clone(),
         }
@@ -317,6 +344,7 @@ impl Request {
             limits,
             seed,
             free,
+            closest: false,
         }))
     }
 
@@ -328,14 +356,15 @@ impl Request {
         target: &Frame,
     ) -> Result<Found, Failure> {
         match self {
-            Request::Plain { free } => Ok((
-                solver
+            Request::Plain { free } => Ok(Found {
+                solutions: solver
                     .solve(target, *free)
                     .into_iter()
                     .map(|s| (s.q, s.singular))
                     .collect(),
-                false,
-            )),
+                truncated: false,
+                nearest: false,
+            }),
             Request::Full(full) => full.solve(solver, dof, target),
         }
     }
@@ -362,6 +391,9 @@ impl FullRequest {
         if let Some(seed) = &self.seed {
             request = request.seed(std::array::from_fn(|i| seed[i]));
         }
+        if self.closest {
+            request = request.closest();
+        }
         request
     }
 
@@ -374,14 +406,18 @@ impl FullRequest {
     ) -> Result<Found, Failure> {
         with_dof!(
             dof,
-            "--tool, --base, --limit, --seed and free-joint policies",
+            "--tool, --base, --limit, --seed, --closest and free-joint policies",
             self.solve_n(solver, target)
         )
     }
 
     fn solve_n<const N: usize>(&self, solver: &kinc::ik::Solver<'_>, target: &Frame) -> Found {
         let Some(chain) = kinc::ik::Interpreted::<N>::new(solver) else {
-            return (Vec::new(), false);
+            return Found {
+                solutions: Vec::new(),
+                truncated: false,
+                nearest: false,
+            };
         };
         // Only a sweep gives more solutions than one free-joint value can.
         if matches!(self.free, FreeJoint::Sweep(_)) {
@@ -417,10 +453,14 @@ impl FullRequest {
         target: &Frame,
         out: &mut Solutions<N, CAP>,
     ) -> Found {
-        self.request::<N>()
+        let reach = self
+            .request::<N>()
             .solve_on(chain, &target.to_isometry(), out);
-        let solutions = out.iter().map(|(q, s)| (q.to_vec(), s)).collect();
-        (solutions, out.truncated())
+        Found {
+            solutions: out.iter().map(|(q, s)| (q.to_vec(), s)).collect(),
+            truncated: out.truncated(),
+            nearest: reach == Reach::Nearest,
+        }
     }
 }
 
@@ -503,6 +543,12 @@ impl fmt::Display for IkReport {
             writeln!(
                 f,
                 "no solution: the pose is out of reach (or outside the joint limits)"
+            )?;
+        }
+        if self.nearest {
+            writeln!(
+                f,
+                "the pose is out of reach: these solve the nearest pose the chain reaches (their errors say how far it is)"
             )?;
         }
         for (i, s) in self.solutions.iter().enumerate() {

@@ -101,7 +101,9 @@ pub fn outside(rows: &[[f64; 6]], chain: &Chain, target: &Frame) -> Vec<String> 
     // Every orientation a planar chain reaches is its zero-pose orientation turned about the
     // normal: the target's turn from it must keep the normal where it is.
     let turned = target.rotation * zero.rotation.transpose() * normal;
-    let tilt = turned.dot(&normal).clamp(-1.0, 1.0).acos();
+    // As an atan2, accurate near zero (an arccosine of a dot product rounds a tilt of zero
+    // up to about 1e-8 rad, above the threshold).
+    let tilt = turned.cross(&normal).norm().atan2(turned.dot(&normal));
     if tilt > OUTSIDE {
         warnings.push(format!(
             "the pose's rotation tilts the plane's normal {name} by {} rad; a planar chain only turns about {name}, so the solutions ignore the tilt",

@@ -456,6 +456,68 @@ fn ik_recovers_fk_poses() {
     }
 }
 
+/// A 5-DOF arm reaches a 5-D set of poses: a full pose rounded to 0.1 mm is out of its reach,
+/// and `--closest` answers with the solutions of the nearest pose it reaches.
+#[test]
+fn ik_closest_solves_the_nearest_reachable_pose() {
+    let q = [1.2, 0.8, -1.4, 1.9, 2.1];
+    let (mut pose, _) = fk("robots/youbot.yaml", &q);
+    for row in pose.iter_mut().take(3) {
+        row[3] = (row[3] * 1e4).round() / 1e4 + 3e-5;
+    }
+    let (argument, _) = pose_argument(&pose);
+    let ask = |closest: bool| {
+        let mut args = vec![
+            "ik",
+            "robots/youbot.yaml",
+            "--pose",
+            &argument,
+            "--format",
+            "json",
+        ];
+        if closest {
+            args.push("--closest");
+        }
+        kinc(&args).json("kinc ik youbot")
+    };
+    let plain = ask(false);
+    assert_eq!(plain["solutions"], Value::Array(Vec::new()), "{plain}");
+    assert_eq!(plain["nearest"], Value::Bool(false), "{plain}");
+    let nearest = ask(true);
+    assert_eq!(nearest["nearest"], Value::Bool(true), "{nearest}");
+    let solutions = nearest["solutions"].as_array().expect("solutions");
+    assert!(!solutions.is_empty(), "{nearest}");
+    for s in solutions {
+        // About as far as the pose was moved, and no further.
+        let p = s["position_error"].as_f64().expect("position error");
+        let r = s["rotation_error"].as_f64().expect("rotation error");
+        assert!(p > 1e-7 && p < 1e-4 && r < 1e-3, "{s}");
+    }
+    let found: Vec<Vec<f64>> = solutions.iter().map(|s| numbers(&s["q"])).collect();
+    assert!(
+        found.iter().any(|s| same_angles(s, &q, 1e-3)),
+        "{q:?} is not near any of {found:?}"
+    );
+    // A pose within reach is answered exactly, as without the flag.
+    let (exact, _) = fk("robots/youbot.yaml", &q);
+    let (argument, _) = pose_argument(&exact);
+    let r = kinc(&[
+        "ik",
+        "robots/youbot.yaml",
+        "--pose",
+        &argument,
+        "--closest",
+        "--format",
+        "json",
+    ])
+    .json("kinc ik youbot reachable");
+    assert_eq!(r["nearest"], Value::Bool(false), "{r}");
+    assert!(
+        !r["solutions"].as_array().expect("solutions").is_empty(),
+        "{r}"
+    );
+}
+
 /// The product of two 4×4 row-major matrices.
 fn multiply(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
     let mut m = [[0.0; 4]; 4];

@@ -23,6 +23,11 @@ pub const NOT_PARALLEL: f64 = 10.0 * PARALLEL;
 /// intersecting.
 pub const INTERSECTING: f64 = 1e-3;
 
+/// The smallest length scale a chain is given (m): a chain whose joint points and tip all
+/// coincide (a bare wrist) has no length of its own. Distance tolerances are relative to the
+/// chain's size above it, so a 0.1 mm arm is judged as a 1 m arm is.
+pub const MIN_REACH: f64 = 1e-6;
+
 /// Two lines whose directions' cross product is shorter than this are parallel when their
 /// distance is measured (so the distance is taken across them).
 pub const NUMERICALLY_PARALLEL: f64 = 1e-9;

@@ -87,13 +87,17 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
 }
 
 /// Whether every entry of `actual` that the task constrains matches `target` within [`EXACT`]
-/// (a full pose compares all twelve entries; a partial task falls back to the residual).
+/// (positions relative to the chain's size; a full pose compares all twelve entries, a
+/// partial task falls back to its error).
 fn matches(actual: &[[f64; 4]; 4], target: &[[f64; 4]; 4], task: &Task) -> bool {
     if task.count == 6 {
-        (0..3).all(|r| (0..4).all(|c| (actual[r][c] - target[r][c]).abs() <= EXACT))
+        let position = EXACT * task.length;
+        (0..3).all(|r| {
+            (0..3).all(|c| (actual[r][c] - target[r][c]).abs() <= EXACT)
+                && (actual[r][3] - target[r][3]).abs() <= position
+        })
     } else {
-        let (p, r) = task.residual(target, actual);
-        p <= EXACT && r <= EXACT
+        task.error(target, actual) <= EXACT
     }
 }
 

@@ -39,7 +39,7 @@ mod tests;
 pub use limits::{Variants, nearest_variant};
 pub use path::{PathEvent, PathOptions};
 pub use request::{
-    FREE_SAMPLES, FREE_TOLERANCE, FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP,
+    FREE_SAMPLES, FREE_TOLERANCE, FreeJoint, Generated, IkChain, IkRequest, MAX_SWEEP, Reach,
 };
 pub use solutions::{Sink, SolutionSet, Solutions};
 pub use task::{Task, pose_error};

@@ -2,7 +2,7 @@
 //! deterministic restart seeds spread over the joint limits.
 
 use super::finish::finish;
-use super::refine::{ExactChain, damped_least_squares};
+use super::refine::{ExactChain, Objective, damped_least_squares};
 use super::solutions::{Candidates, Sink};
 use crate::__private::tolerance::ACCEPT;
 use nalgebra::SMatrix;
@@ -25,7 +25,8 @@ pub fn numeric<const N: usize, const RAW: usize, F, J>(
     let seeds = if N == 0 { &only[..] } else { seeds };
     for seed in seeds {
         let mut q = *seed;
-        let residual = damped_least_squares(&mut q, target, chain, 100, 1e-3, true);
+        let residual =
+            damped_least_squares(&mut q, target, chain, 100, 1e-3, true, Objective::Solve);
         if residual <= ACCEPT && q.iter().all(|x| x.is_finite()) {
             // Flagged, so that `finish` checks every numeric solution's Jacobian for a
             // singularity (numeric solves are slow anyway; closed forms check only flagged ones).

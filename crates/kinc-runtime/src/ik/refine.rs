@@ -37,21 +37,41 @@ where
     (jtj, jte)
 }
 
-/// The larger of the position and rotation residuals of `q`.
+/// What damped least squares decreases step by step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Objective {
+    /// The task error ([`Task::error`]: the largest component, positions relative to the
+    /// chain's size), towards a solution.
+    Solve,
+    /// The sum of the squared task components (metres and radians), towards the nearest pose
+    /// the chain reaches when the target is out of reach.
+    Nearest,
+}
+
+/// `objective` at `q`.
 fn cost<const N: usize, F, J>(
     q: &[f64; N],
     target: &[[f64; 4]; 4],
     chain: &ExactChain<'_, N, F, J>,
+    objective: Objective,
 ) -> f64
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let (p, r) = chain.task.residual(target, &(chain.fk)(q));
-    if p.is_nan() || r.is_nan() {
-        f64::NAN
-    } else {
-        p.max(r)
+    let actual = (chain.fk)(q);
+    match objective {
+        Objective::Solve => chain.task.error(target, &actual),
+        Objective::Nearest => {
+            let e = pose_error(target, &actual);
+            chain.task.rows[..chain.task.count]
+                .iter()
+                .map(|row| {
+                    let x: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
+                    x * x
+                })
+                .sum()
+        }
     }
 }
 
@@ -59,8 +79,8 @@ where
 /// (negligible damping, so a good candidate converges quadratically) and damp only when a step
 /// fails, so near-singular configurations still converge. Moves `q` (never the held joint)
 /// until the task residual is at most [`CONVERGED`] or `iterations` steps were taken. Returns
-/// the final residual, the larger of position (m) and rotation (rad); NaN for a non-finite
-/// target.
+/// the final residual, the larger of the rotation error (rad) and the position error relative
+/// to the chain's size ([`Task::error`]); NaN for a non-finite target.
 pub fn refine<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],
@@ -71,7 +91,7 @@ where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    damped_least_squares(q, target, chain, iterations, 1e-12, false)
+    damped_least_squares(q, target, chain, iterations, 1e-12, false, Objective::Solve)
 }
 
 /// Forward kinematics from joint values and their sines and cosines (see
@@ -106,7 +126,8 @@ where
 }
 
 /// Damped least squares with an adaptive damping factor starting at `lambda`, optionally
-/// keeping every joint within its limits; returns the final task residual.
+/// keeping every joint within its limits, each step decreasing `objective`; returns its final
+/// value.
 pub(crate) fn damped_least_squares<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],
@@ -114,12 +135,13 @@ pub(crate) fn damped_least_squares<const N: usize, F, J>(
     iterations: usize,
     mut lambda: f64,
     clamp: bool,
+    objective: Objective,
 ) -> f64
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let mut current = cost(q, target, chain);
+    let mut current = cost(q, target, chain, objective);
     let floor = lambda;
     for _ in 0..iterations {
         if current.is_nan() || current <= CONVERGED {
@@ -143,7 +165,7 @@ where
                     next[i] = next[i].clamp(chain.lower[i], chain.upper[i]);
                 }
             }
-            let next_cost = cost(&next, target, chain);
+            let next_cost = cost(&next, target, chain, objective);
             if next_cost < current {
                 *q = next;
                 current = next_cost;

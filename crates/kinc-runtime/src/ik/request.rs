@@ -24,7 +24,8 @@
 
 use super::limits::nearest_variant;
 use super::nullspace::{self, lost_rank, task_jacobian};
-use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
+use super::numeric::seeds;
+use super::refine::{ExactChain, Objective, REFINE_ITERATIONS, damped_least_squares, refine};
 use super::solutions::{Sink, SolutionSet, Solutions};
 use super::task::Task;
 use crate::__private::tolerance::{ACCEPT, DUPLICATE};
@@ -39,6 +40,10 @@ pub const MAX_SWEEP: usize = 100_000;
 /// Linearised steps along the self-motion a singular solution takes towards the seed (a UR
 /// wrist at q5 = 0 may have to turn q2 + q3 + q4 by up to π).
 const SLIDE_STEPS: usize = 64;
+
+/// Least-squares starts (besides the seed) for the nearest reachable pose
+/// ([`IkRequest::closest`]).
+const CLOSEST_RESTARTS: usize = 32;
 
 /// Values of the free joint [`IkRequest::free_intervals`] samples across its range.
 pub const FREE_SAMPLES: usize = 721;
@@ -143,6 +148,20 @@ pub struct IkRequest<const N: usize> {
     pub seed: Option<[f64; N]>,
     /// The free-joint policy.
     pub free: FreeJoint,
+    /// For a pose out of reach, solve the nearest pose the chain reaches instead
+    /// ([`IkRequest::closest`]).
+    pub closest: bool,
+}
+
+/// Whether a request's solutions reach the pose asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Reach {
+    /// They do (or there are none).
+    Exact,
+    /// The pose is out of reach and the request asked for the closest ([`IkRequest::closest`]):
+    /// they are every solution of the nearest pose the chain reaches, and their FK shows how
+    /// far that is.
+    Nearest,
 }
 
 impl<const N: usize> Default for IkRequest<N> {
@@ -161,6 +180,7 @@ impl<const N: usize> IkRequest<N> {
             upper: [f64::INFINITY; N],
             seed: None,
             free: FreeJoint::Value(0.0),
+            closest: false,
         }
     }
 
@@ -195,6 +215,21 @@ impl<const N: usize> IkRequest<N> {
     /// The free-joint policy.
     pub fn free(mut self, free: FreeJoint) -> Self {
         self.free = free;
+        self
+    }
+
+    /// For a pose out of reach (a 5-DOF arm given a full pose rounded to 0.1 mm, a point just
+    /// beyond the workspace), the solutions of the nearest pose the chain reaches instead:
+    /// nearest by least squares over the task's components (metres and radians), from the
+    /// seed and from restarts across the limits, and then solved exactly. [`IkRequest::solve_on`]
+    /// says when this happened ([`Reach::Nearest`]). Ignored by a free-joint sweep.
+    ///
+    /// ```
+    /// use kinc_runtime::ik::IkRequest;
+    /// assert!(IkRequest::<6>::new().closest().closest);
+    /// ```
+    pub fn closest(mut self) -> Self {
+        self.closest = true;
         self
     }
 
@@ -326,17 +361,19 @@ impl<const N: usize> IkRequest<N> {
         count.min(out.len())
     }
 
-    /// [`IkRequest::solve`] on any [`IkChain`], into a given container (cleared first).
+    /// [`IkRequest::solve`] on any [`IkChain`], into a given container (cleared first), and
+    /// whether the solutions reach `pose` or, asked for the [closest](IkRequest::closest), the
+    /// nearest pose the chain reaches.
     pub fn solve_on<const CAP: usize>(
         &self,
         chain: &impl IkChain<N>,
         pose: &Isometry3<f64>,
         out: &mut Solutions<N, CAP>,
-    ) {
+    ) -> Reach {
         *out = Solutions::new();
         let (lower, upper) = self.limits(chain);
         if (0..N).any(|i| lower[i].partial_cmp(&upper[i]).is_none_or(|o| o.is_gt())) {
-            return;
+            return Reach::Exact;
         }
         let solver = Solver {
             chain,
@@ -348,13 +385,13 @@ impl<const N: usize> IkRequest<N> {
             revolute: chain.revolute(),
             hold: chain.free_joint(),
         };
-        match (solver.hold, self.free) {
-            (None, _) => solver.collect(0.0, out),
-            (Some(_), FreeJoint::Value(value)) => solver.collect(value, out),
+        let free = match (solver.hold, self.free) {
+            (None, _) => Some(0.0),
+            (Some(_), FreeJoint::Value(value)) => Some(value),
             (Some(free), FreeJoint::Sweep(step)) => {
                 let (from, to) = free_range(lower[free], upper[free], solver.revolute[free]);
                 if step.is_nan() || step <= 0.0 || !(to - from).is_finite() {
-                    return;
+                    return Reach::Exact;
                 }
                 // `as usize` truncates toward zero, which is the floor of this non-negative
                 // count (and `f64::floor` is not in `core`).
@@ -362,15 +399,22 @@ impl<const N: usize> IkRequest<N> {
                 for k in 0..=steps {
                     solver.collect(from + k as f64 * step, out);
                 }
+                None
             }
-            (Some(free), FreeJoint::Nearest) => {
-                let value = solver.nearest_free_value(free);
-                solver.collect(value, out);
+            (Some(free), FreeJoint::Nearest) => Some(solver.nearest_free_value(free)),
+        };
+        let mut reach = Reach::Exact;
+        if let Some(free) = free {
+            solver.collect(free, out);
+            if self.closest && out.is_empty() {
+                solver.nearest_reached(free, out);
+                reach = Reach::Nearest;
             }
         }
         if let Some(seed) = &self.seed {
             out.sort_by_distance(seed);
         }
+        reach
     }
 }
 
@@ -428,6 +472,46 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
     /// Whether the task Jacobian at `q` has lost rank.
     fn is_singular_at(&self, q: &[f64; N]) -> bool {
         lost_rank(&self.chain.jacobian(q), &self.task, self.hold)
+    }
+
+    /// For a target out of reach: every solution of the nearest pose the chain reaches within
+    /// the limits (with the free joint at `free`), found by least squares from the seed and
+    /// from restarts across the limits, then solved exactly; the least-squares configuration
+    /// itself where the exact solve finds none.
+    fn nearest_reached<const CAP: usize>(&self, free: f64, out: &mut Solutions<N, CAP>) {
+        let restarts: [[f64; N]; CLOSEST_RESTARTS] =
+            seeds(&self.lower, &self.upper, &self.revolute);
+        let chain = self.exact();
+        let mut best: Option<([f64; N], f64)> = None;
+        for start in self.request.seed.iter().chain(&restarts) {
+            let mut q = *start;
+            if let Some(f) = self.hold {
+                q[f] = free;
+            }
+            let error = damped_least_squares(
+                &mut q,
+                &self.target,
+                &chain,
+                100,
+                1e-3,
+                true,
+                Objective::Nearest,
+            );
+            if error.is_finite() && best.is_none_or(|(_, lowest)| error < lowest) {
+                best = Some((q, error));
+            }
+        }
+        let Some((q, _)) = best else {
+            return;
+        };
+        let reached = Solver {
+            target: self.chain.fk_matrix(&q),
+            ..*self
+        };
+        reached.collect(free, out);
+        if out.is_empty() {
+            reached.push_new(q, self.is_singular_at(&q), out);
+        }
     }
 
     /// Adds `q` to `out` if it is within the limits and not there yet.

@@ -2,13 +2,18 @@
 
 /// The pose components an IK task constrains: `count` unit rows `r` over `[Δp; Δω]` (position
 /// rows have their last three entries zero, rotation rows their first three), in the base
-/// frame.
+/// frame, and the length that position errors are measured against.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Task {
     /// The rows; only the first `count` are used.
     pub rows: [[f64; 6]; 6],
     /// Number of constrained components.
     pub count: usize,
+    /// The chain's size (m), at most 1: position errors count relative to it when they are
+    /// compared with tolerances ([`Task::error`]), so an arm of 0.1 mm is solved as exactly,
+    /// relative to its size, as one of a metre. Arms of a metre and more keep absolute
+    /// tolerances (1).
+    pub length: f64,
 }
 
 impl Task {
@@ -23,6 +28,7 @@ impl Task {
             [0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
         ],
         count: 6,
+        length: 1.0,
     };
 
     /// The position only.
@@ -36,6 +42,7 @@ impl Task {
             [0.0; 6],
         ],
         count: 3,
+        length: 1.0,
     };
 
     /// Whether some row of the task constrains the orientation.
@@ -60,6 +67,37 @@ impl Task {
         self.rows[..self.count]
             .iter()
             .any(|row| row[..3].iter().any(|x| *x != 0.0))
+    }
+
+    /// The task measured against a chain of size `length` (m; see [`Task::length`]).
+    ///
+    /// ```
+    /// use kinc_runtime::ik::Task;
+    /// assert_eq!(Task::POSE.with_length(0.25).length, 0.25);
+    /// ```
+    pub const fn with_length(self, length: f64) -> Task {
+        Task { length, ..self }
+    }
+
+    /// The error that tolerances are compared with: the larger of the rotation error (rad) and
+    /// the position error relative to [`Task::length`] (NaN for a non-finite pose).
+    ///
+    /// ```
+    /// use kinc_runtime::ik::Task;
+    /// let target = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+    /// let mut actual = target;
+    /// actual[0][3] = 1e-6;
+    /// // A micrometre is a millionth of a 1 m arm, a thousandth of a 1 mm one.
+    /// assert_eq!(Task::POSE.error(&target, &actual), 1e-6);
+    /// assert!((Task::POSE.with_length(1e-3).error(&target, &actual) - 1e-3).abs() < 1e-15);
+    /// ```
+    pub fn error(&self, target: &[[f64; 4]; 4], actual: &[[f64; 4]; 4]) -> f64 {
+        let (p, r) = self.residual(target, actual);
+        if p.is_nan() || r.is_nan() {
+            f64::NAN
+        } else {
+            (p / self.length).max(r)
+        }
     }
 
     /// The task residual of `actual` against `target`: `(position error, rotation error)`, each

@@ -5,10 +5,10 @@ use super::finish::finish;
 use super::numeric::{numeric, seeds};
 use super::refine::ExactChain;
 use super::task::pose_error;
-use super::{Solutions, Task, Variants, nearest_variant};
+use super::{IkChain, IkRequest, Reach, Sink, Solutions, Task, Variants, nearest_variant};
 use crate::ik::solutions::Candidates;
-use core::f64::consts::TAU;
-use nalgebra::SMatrix;
+use core::f64::consts::{PI, TAU};
+use nalgebra::{Isometry3, SMatrix};
 use std::vec::Vec;
 
 fn planar_2r(q: &[f64; 2]) -> [[f64; 4]; 4] {
@@ -51,6 +51,7 @@ const XY: Task = Task {
         [0.0; 6],
     ],
     count: 2,
+    length: 1.0,
 };
 
 #[test]
@@ -155,4 +156,77 @@ fn pose_error_sees_half_turns() {
     ];
     let e = pose_error(&near, &identity);
     assert!((e[5] - a).abs() < 1e-9, "{e:?}");
+}
+
+/// The planar 2R arm as a request chain, solved numerically.
+struct Planar2r;
+
+impl IkChain<2> for Planar2r {
+    fn lower(&self) -> [f64; 2] {
+        [-PI; 2]
+    }
+    fn upper(&self) -> [f64; 2] {
+        [PI; 2]
+    }
+    fn revolute(&self) -> [bool; 2] {
+        [true; 2]
+    }
+    fn task(&self) -> Task {
+        XY
+    }
+    fn free_joint(&self) -> Option<usize> {
+        None
+    }
+    fn fk_matrix(&self, q: &[f64; 2]) -> [[f64; 4]; 4] {
+        planar_2r(q)
+    }
+    fn jacobian(&self, q: &[f64; 2]) -> SMatrix<f64, 6, 2> {
+        planar_2r_jacobian(q)
+    }
+    fn solutions(&self, target: &[[f64; 4]; 4], _free: f64, out: &mut dyn Sink<2>) {
+        let chain = ExactChain {
+            fk: planar_2r,
+            jacobian: planar_2r_jacobian,
+            task: &XY,
+            lower: &self.lower(),
+            upper: &self.upper(),
+            revolute: &self.revolute(),
+            hold: None,
+            fk_sincos: None,
+        };
+        let starts: [[f64; 2]; 16] = seeds(&self.lower(), &self.upper(), &self.revolute());
+        let mut found = Solutions::<2, 8>::new();
+        numeric::<2, 16, _, _>(target, &chain, &starts, &mut found);
+        for (q, singular) in found.iter() {
+            out.push(*q, singular);
+        }
+    }
+}
+
+#[test]
+fn closest_solves_the_nearest_reachable_pose() {
+    // 3 m out along 0.5 rad, a metre beyond the reach of two 1 m links: the nearest pose the
+    // arm reaches is 2 m out, stretched.
+    let (s, c) = 0.5f64.sin_cos();
+    let pose = Isometry3::translation(3.0 * c, 3.0 * s, 0.0);
+    let mut out = Solutions::<2, 8>::new();
+    let plain = IkRequest::new();
+    assert_eq!(plain.solve_on(&Planar2r, &pose, &mut out), Reach::Exact);
+    assert!(out.is_empty());
+    let closest = plain.closest();
+    assert_eq!(closest.solve_on(&Planar2r, &pose, &mut out), Reach::Nearest);
+    assert!(!out.is_empty());
+    for (q, _) in out.iter() {
+        // The stretched arm is a double root: least squares meets it to about 1e-6.
+        assert!((q[0] - 0.5).abs() < 1e-5 && q[1].abs() < 1e-5, "{q:?}");
+        let reached = planar_2r(q);
+        assert!((reached[0][3] - 2.0 * c).abs() < 1e-9 && (reached[1][3] - 2.0 * s).abs() < 1e-9);
+    }
+    // A pose within reach is solved as asked, both elbows.
+    let reachable = Isometry3::translation(1.0, 1.0, 0.0);
+    assert_eq!(
+        closest.solve_on(&Planar2r, &reachable, &mut out),
+        Reach::Exact
+    );
+    assert_eq!(out.len(), 2);
 }

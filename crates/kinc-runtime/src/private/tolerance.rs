@@ -1,10 +1,11 @@
 //! Every tolerance of the runtime, in one place: how close is solved, converged, the same, or
 //! zero. Generated IK and kinc's interpreter both use these, so they accept the same solutions.
 
-/// A solution is accepted when its task error is at most this (m and rad).
+/// A solution is accepted when its task error is at most this (rad, and for positions a
+/// fraction of the chain's size up to 1 m: `Task::error`).
 pub const ACCEPT: f64 = 1e-10;
 
-/// Refinement stops when the task error is at most this.
+/// Refinement stops when the task error (`Task::error`) is at most this.
 pub const CONVERGED: f64 = 1e-14;
 
 /// Two solutions closer than this (in every joint) are the same.
@@ -22,7 +23,8 @@ pub const LIMIT_SLACK: f64 = 1e-9;
 pub const PREFILTER: f64 = 1e-2;
 
 /// A candidate whose FK matrix matches the target to this in every entry is a solution as it
-/// stands (rotation entries and metres; the task residual is then below ~2e-11).
+/// stands (rotation entries, and positions relative to the chain's size up to 1 m; the task
+/// error is then below ~2e-11).
 pub const EXACT: f64 = 1e-11;
 
 /// A task Jacobian has full rank when its smallest squared singular value is above this

@@ -763,6 +763,7 @@ pub fn planar_task(normal: &Vector3<f64>, rotation: bool) -> Task {
     Task {
         rows,
         count: if rotation { 3 } else { 2 },
+        length: 1.0,
     }
 }
 
@@ -770,14 +771,22 @@ pub fn planar_task(normal: &Vector3<f64>, rotation: bool) -> Task {
 pub fn rotation_task(normal: &Vector3<f64>) -> Task {
     let mut rows = [[0.0; 6]; 6];
     rows[0][3..].copy_from_slice(normal.as_slice());
-    Task { rows, count: 1 }
+    Task {
+        rows,
+        count: 1,
+        length: 1.0,
+    }
 }
 
 /// The SCARA task: position and rotation about the axis.
 pub fn scara_task(normal: &Vector3<f64>) -> Task {
     let mut rows = Task::POSITION.rows;
     rows[3][3..].copy_from_slice(normal.as_slice());
-    Task { rows, count: 4 }
+    Task {
+        rows,
+        count: 4,
+        length: 1.0,
+    }
 }
 
 /// Finishes a plan: outputs in chain order from the line order (`reversed` chains map line

@@ -1899,6 +1899,80 @@ mod tests {
         }
     }
 
+    /// `chain` with every length multiplied by `factor`.
+    fn scaled(chain: &Chain, factor: f64) -> Chain {
+        let mut out = chain.clone();
+        for segment in &mut out.segments {
+            segment.fixed_before.translation *= factor;
+            segment.fixed_after.translation *= factor;
+        }
+        for v in out.variables.iter_mut().filter(|v| !v.is_rotational()) {
+            v.lower = v.lower.map(|x| x * factor);
+            v.upper = v.upper.map(|x| x * factor);
+        }
+        out
+    }
+
+    /// Tolerances are relative to the chain's size: every shipped chain shrunk to a
+    /// ten-thousandth (a 0.1 mm planar arm, a UR5e 90 µm long) keeps its class and task, and
+    /// its solutions are the full-size chain's.
+    #[test]
+    fn shrunk_chains_keep_their_class_and_solutions() {
+        const FACTOR: f64 = 1e-4;
+        for (file, chain) in shipped_chains() {
+            let analysis = Analysis::of(&chain);
+            if analysis.plan.is_none() && analysis.search.is_none() {
+                continue;
+            }
+            let small = scaled(&chain, FACTOR);
+            let small_analysis = Analysis::of(&small);
+            let label = format!("{file} {}", chain.label());
+            assert_eq!(small_analysis.class, analysis.class, "{label}");
+            assert_eq!(
+                small_analysis.task,
+                analysis.task.with_length(small_analysis.task.length),
+                "{label}"
+            );
+            assert!(
+                small_analysis.task.length < 1e-3 * analysis.task.length.max(0.1),
+                "{label}"
+            );
+            let (solver, small_solver) = (
+                Solver::new(&chain, &analysis),
+                Solver::new(&small, &small_analysis),
+            );
+            for case in poses(&chain, 40, 31).iter().filter(|c| c.regular) {
+                let free = analysis.free.map(|f| case.q[f]);
+                let expected = solver.solve(&frame(&case.pose), free);
+                // Slides move a ten-thousandth as far; the free joint of the 7-DOF arms turns.
+                let to_small = |q: &[f64], factor: f64| -> Vec<f64> {
+                    q.iter()
+                        .zip(&chain.variables)
+                        .map(|(x, v)| if v.is_rotational() { *x } else { x * factor })
+                        .collect()
+                };
+                let small_pose = crate::eval::fk(&small, &to_small(&case.q, FACTOR));
+                let got = small_solver.solve(&small_pose, free);
+                assert_eq!(
+                    got.len(),
+                    expected.len(),
+                    "{label} at {:?}: {got:?} vs {expected:?}",
+                    case.q
+                );
+                for (g, e) in got.iter().zip(&expected) {
+                    let tolerance = tolerance(&chain, &e.q, analysis.free);
+                    assert!(
+                        chain.same_configuration(&to_small(&g.q, 1.0 / FACTOR), &e.q, tolerance),
+                        "{label} at {:?}: {:?} vs {:?}",
+                        case.q,
+                        g.q,
+                        e.q
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn a_seed_orders_solutions_by_distance_and_picks_the_nearest_variant() {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5e.yaml");

@@ -88,7 +88,9 @@ impl ZeroPose {
     }
 
     /// A length scale of the chain: the sum of the distances between consecutive joint points
-    /// and to the tip (at least 0.1 m), used to make distance tolerances relative.
+    /// and to the tip, used to make distance tolerances relative. It is at least
+    /// [`MIN_REACH`](tolerance::MIN_REACH) (1 µm), so that a chain whose points all coincide
+    /// still has a scale; any real arm, a 0.1 mm one included, is measured by its own size.
     pub fn reach(&self) -> f64 {
         let mut points: Vec<Vector3<f64>> = vec![Vector3::zeros()];
         points.extend(self.lines.iter().map(|l| l.point));
@@ -97,7 +99,7 @@ impl ZeroPose {
             .windows(2)
             .map(|w| (w[1] - w[0]).norm())
             .sum::<f64>()
-            .max(0.1)
+            .max(tolerance::MIN_REACH)
     }
 
     /// The angle (rad) between the directions of joints `a` and `b`, ignoring sense.

@@ -121,6 +121,13 @@ fn remainder_is_redundant(chain: &Chain, free: usize) -> bool {
 impl Analysis {
     /// Analyses `chain`.
     pub fn of(chain: &Chain) -> Analysis {
+        let mut analysis = Analysis::classify(chain);
+        analysis.task.length = length_scale(chain);
+        analysis
+    }
+
+    /// The analysis with the task's length left at 1.
+    fn classify(chain: &Chain) -> Analysis {
         let zero = match ZeroPose::of(chain) {
             Ok(zero) => zero,
             Err(reason) => return Analysis::numeric(chain, None, reason),
@@ -243,6 +250,13 @@ impl Analysis {
     pub fn max_solutions(&self) -> usize {
         self.plan.as_ref().map_or(0, Plan::max_solutions)
     }
+}
+
+/// The length that IK measures position errors against ([`Task::length`]): the chain's
+/// size ([`ZeroPose::reach`]) up to 1 m, so that small arms are solved as exactly, relative
+/// to their size, as large ones.
+fn length_scale(chain: &Chain) -> f64 {
+    ZeroPose::of(chain).map_or(1.0, |zero| zero.reach().min(1.0))
 }
 
 /// The task a numeric solver uses: the full pose from six joints up, planar components for

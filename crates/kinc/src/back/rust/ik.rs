@@ -41,6 +41,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         quote!([#(#entries),*])
     });
     let task_count = Literal::usize_unsuffixed(analysis.task.count);
+    let task_length = float(analysis.task.length);
     let free_doc = match analysis.free {
         Some(f) => format!(
             " The caller gives joint {} (`{}`) as `free`; it is returned unchanged.",
@@ -156,8 +157,9 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         pub const FREE_JOINT: Option<usize> = #free_joint;
         /// Which joints are angles.
         pub const REVOLUTE: [bool; #n] = [#(#revolute),*];
-        /// The pose components IK constrains, as rows over `[Δp; Δω]` in the base frame.
-        pub const TASK: #rt::ik::Task = #rt::ik::Task { rows: [#(#task_rows),*], count: #task_count };
+        /// The pose components IK constrains, as rows over `[Δp; Δω]` in the base frame, and
+        /// the chain's size that position errors are measured against.
+        pub const TASK: #rt::ik::Task = #rt::ik::Task { rows: [#(#task_rows),*], count: #task_count, length: #task_length };
 
         #[doc = #ik_doc]
         pub fn ik(#ik_signature) -> #rt::ik::Solutions<#n, #capacity> {
