@@ -408,7 +408,9 @@ impl<const N: usize> IkRequest<N> {
             solver.collect(free, out);
             if self.closest && out.is_empty() {
                 solver.nearest_reached(free, out);
-                reach = Reach::Nearest;
+                if !out.is_empty() {
+                    reach = Reach::Nearest;
+                }
             }
         }
         if let Some(seed) = &self.seed {

@@ -222,6 +222,11 @@ fn closest_solves_the_nearest_reachable_pose() {
         let reached = planar_2r(q);
         assert!((reached[0][3] - 2.0 * c).abs() < 1e-9 && (reached[1][3] - 2.0 * s).abs() < 1e-9);
     }
+    // A pose that is not one has no nearest pose either.
+    let mut broken = pose;
+    broken.translation.x = f64::NAN;
+    assert_eq!(closest.solve_on(&Planar2r, &broken, &mut out), Reach::Exact);
+    assert!(out.is_empty());
     // A pose within reach is solved as asked, both elbows.
     let reachable = Isometry3::translation(1.0, 1.0, 0.0);
     assert_eq!(
