@@ -465,13 +465,13 @@ fn ik_closest_solves_the_nearest_reachable_pose() {
     for row in pose.iter_mut().take(3) {
         row[3] = (row[3] * 1e4).round() / 1e4 + 3e-5;
     }
-    let (argument, _) = pose_argument(&pose);
-    let ask = |closest: bool| {
+    let (rounded, _) = pose_argument(&pose);
+    let ask = |argument: &str, closest: bool| {
         let mut args = vec![
             "ik",
             "robots/youbot.yaml",
             "--pose",
-            &argument,
+            argument,
             "--format",
             "json",
         ];
@@ -480,10 +480,10 @@ fn ik_closest_solves_the_nearest_reachable_pose() {
         }
         kinc(&args).json("kinc ik youbot")
     };
-    let plain = ask(false);
+    let plain = ask(&rounded, false);
     assert_eq!(plain["solutions"], Value::Array(Vec::new()), "{plain}");
     assert_eq!(plain["nearest"], Value::Bool(false), "{plain}");
-    let nearest = ask(true);
+    let nearest = ask(&rounded, true);
     assert_eq!(nearest["nearest"], Value::Bool(true), "{nearest}");
     let solutions = nearest["solutions"].as_array().expect("solutions");
     assert!(!solutions.is_empty(), "{nearest}");
@@ -500,17 +500,7 @@ fn ik_closest_solves_the_nearest_reachable_pose() {
     );
     // A pose within reach is answered exactly, as without the flag.
     let (exact, _) = fk("robots/youbot.yaml", &q);
-    let (argument, _) = pose_argument(&exact);
-    let r = kinc(&[
-        "ik",
-        "robots/youbot.yaml",
-        "--pose",
-        &argument,
-        "--closest",
-        "--format",
-        "json",
-    ])
-    .json("kinc ik youbot reachable");
+    let r = ask(&pose_argument(&exact).0, true);
     assert_eq!(r["nearest"], Value::Bool(false), "{r}");
     assert!(
         !r["solutions"].as_array().expect("solutions").is_empty(),

@@ -23,14 +23,14 @@ where
     let j = (chain.jacobian)(q);
     let mut jtj = SMatrix::<f64, N, N>::zeros();
     let mut jte = SVector::<f64, N>::zeros();
-    for row in &chain.task.rows[..chain.task.count] {
+    let rows = &chain.task.rows[..chain.task.count];
+    for (row, er) in rows.iter().zip(chain.task.components(&e)) {
         let mut jr = SVector::<f64, N>::zeros();
         for c in 0..N {
             if chain.hold != Some(c) {
                 jr[c] = (0..6).map(|k| row[k] * j[(k, c)]).sum();
             }
         }
-        let er: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
         jtj += jr * jr.transpose();
         jte += jr * er;
     }
@@ -62,16 +62,11 @@ where
     let actual = (chain.fk)(q);
     match objective {
         Objective::Solve => chain.task.error(target, &actual),
-        Objective::Nearest => {
-            let e = pose_error(target, &actual);
-            chain.task.rows[..chain.task.count]
-                .iter()
-                .map(|row| {
-                    let x: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
-                    x * x
-                })
-                .sum()
-        }
+        Objective::Nearest => chain
+            .task
+            .components(&pose_error(target, &actual))
+            .map(|x| x * x)
+            .sum(),
     }
 }
 

@@ -69,6 +69,19 @@ impl Task {
             .any(|row| row[..3].iter().any(|x| *x != 0.0))
     }
 
+    /// The task's components of a pose error `[Δp; Δω]` ([`pose_error`]): each row times it.
+    ///
+    /// ```
+    /// use kinc_runtime::ik::Task;
+    /// let e = [0.1, 0.2, 0.3, 0.0, 0.0, 0.5];
+    /// assert_eq!(Task::POSITION.components(&e).collect::<Vec<_>>(), [0.1, 0.2, 0.3]);
+    /// ```
+    pub fn components<'a>(&'a self, e: &'a [f64; 6]) -> impl Iterator<Item = f64> + 'a {
+        self.rows[..self.count]
+            .iter()
+            .map(move |row| row.iter().zip(e).map(|(r, x)| r * x).sum())
+    }
+
     /// The task measured against a chain of size `length` (m; see [`Task::length`]).
     ///
     /// ```
@@ -106,8 +119,7 @@ impl Task {
         let e = pose_error(target, actual);
         let mut position: f64 = 0.0;
         let mut rotation: f64 = 0.0;
-        for row in &self.rows[..self.count] {
-            let value: f64 = row.iter().zip(&e).map(|(r, x)| r * x).sum();
+        for (row, value) in self.rows[..self.count].iter().zip(self.components(&e)) {
             if value.is_nan() {
                 return (f64::NAN, f64::NAN);
             }

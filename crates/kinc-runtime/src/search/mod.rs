@@ -76,12 +76,12 @@ pub struct OffsetWrist {
 }
 
 /// The branch functions of one target.
-struct Branches<'a> {
+struct TargetBranches<'a> {
     geometry: &'a Geometry,
     goal: &'a branches::Goal,
 }
 
-impl scan::Branches for Branches<'_> {
+impl scan::Branches for TargetBranches<'_> {
     fn all(&self, t: f64) -> [branches::Value; scan::BRANCHES] {
         self.geometry.values(self.goal, t)
     }
@@ -113,7 +113,7 @@ pub fn offset_wrist<const CAP: usize>(
     }
     let geometry = Geometry::new(arm);
     let goal = geometry.goal(arm, &rotation, &position);
-    let f = Branches {
+    let f = TargetBranches {
         geometry: &geometry,
         goal: &goal,
     };

@@ -91,11 +91,12 @@ where
             }
             let points = points.get_or_insert_with(|| {
                 let fine = step / REFINE as f64;
+                // `before`, `start`, the finer points between, `end`.
                 let mut points = [before; REFINE + 2];
                 points[1] = start;
                 points[REFINE + 1] = end;
-                for (i, point) in points.iter_mut().enumerate().take(REFINE + 1).skip(2) {
-                    let t = start.0 + fine * (i - 1) as f64;
+                for (i, point) in (1..).zip(&mut points[2..=REFINE]) {
+                    let t = start.0 + fine * i as f64;
                     *point = (t, f.all(t));
                 }
                 points

@@ -1937,6 +1937,11 @@ mod tests {
                 small_analysis.task.length < 1e-3 * analysis.task.length.max(0.1),
                 "{label}"
             );
+            if let Some(free) = analysis.free {
+                // The caller-given joint's analysis is measured alike.
+                let given = Analysis::with_free(&small, free).expect("the same free joint");
+                assert_eq!(given.task, small_analysis.task, "{label}");
+            }
             let (solver, small_solver) = (
                 Solver::new(&chain, &analysis),
                 Solver::new(&small, &small_analysis),

@@ -121,9 +121,13 @@ fn remainder_is_redundant(chain: &Chain, free: usize) -> bool {
 impl Analysis {
     /// Analyses `chain`.
     pub fn of(chain: &Chain) -> Analysis {
-        let mut analysis = Analysis::classify(chain);
-        analysis.task.length = length_scale(chain);
-        analysis
+        Analysis::classify(chain).measured(chain)
+    }
+
+    /// The analysis with its task's positions measured against `chain`'s size.
+    fn measured(mut self, chain: &Chain) -> Analysis {
+        self.task.length = length_scale(chain);
+        self
     }
 
     /// The analysis with the task's length left at 1.
@@ -202,7 +206,9 @@ impl Analysis {
         if remainder_is_redundant(chain, free) {
             return Err(FreeJointError::Redundant);
         }
-        six(chain, &zero, Some(free)).ok_or(FreeJointError::NoClosedForm)
+        six(chain, &zero, Some(free))
+            .map(|analysis| analysis.measured(chain))
+            .ok_or(FreeJointError::NoClosedForm)
     }
 
     /// A numeric analysis for a chain no class fits, with the relations between its
