@@ -294,6 +294,7 @@ fn numeric_search<const N: usize>(
         upper: &upper,
         revolute: &revolute,
         hold: hold.map(|(joint, _)| joint),
+        idealized: false,
         fk_sincos: None,
     };
     let mut seeds: [[f64; N]; 96] = kinc_runtime::__private::seeds(&lower, &upper, &revolute);

@@ -32,9 +32,10 @@ const KNOWN_LOST: usize = 65;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
 /// Calibrated UR5e poses at q5 = 0 (of 300) without a solution (the known gap named in
-/// `calibrated_ur_wrists_at_q5_zero`).
+/// `calibrated_ur_wrists_at_q5_zero`; 20 before uncertain angles tried representatives and
+/// stalled candidates were walked along the valley).
 #[cfg(not(clippy))]
-const KNOWN_CALIBRATED_LOST: usize = 20;
+const KNOWN_CALIBRATED_LOST: usize = 1;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 
@@ -485,8 +486,9 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
 }
 
 /// Known gap, measured: on the calibrated UR5e q5 = 0 is only nearly singular on the real
-/// geometry, and refinement from the ideal model's candidates does not always converge (20 of
-/// 300 poses get no solution from the plain `ik`).
+/// geometry, and the ideal model's q6 there is the calibration's noise. Uncertain angles try
+/// representatives and stalled candidates are walked along the valley (`refine_in_valley`):
+/// 1 of 300 poses still gets no solution from the plain `ik` (20 before).
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_ur_wrists_at_q5_zero() {

@@ -18,7 +18,9 @@
 //! assert!((root.first() - 0.7).abs() < 1e-15);
 //! ```
 
-use crate::__private::tolerance::{DEGENERATE, DOUBLE_ROOT, NEAR_SINGULAR, SUBPROBLEM_SLACK};
+use crate::__private::tolerance::{
+    DEGENERATE, DOUBLE_ROOT, NEAR_SINGULAR, SUBPROBLEM_SLACK, UNCERTAIN,
+};
 use nalgebra::Vector3;
 
 /// One solution of a subproblem: an angle with its sine and cosine (so callers need no more
@@ -118,8 +120,20 @@ pub struct Roots {
     len: u8,
     /// The solution is degenerate, a double root, or least-squares within tolerance.
     pub singular: bool,
-    /// Every angle solves the subproblem: [`Roots::iter`] gives [`REPRESENTATIVES`].
-    every_angle: bool,
+    /// Which angles a caller tries.
+    tries: Tries,
+}
+
+/// The angles [`Roots::iter`] gives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Tries {
+    /// The roots.
+    Roots,
+    /// Every angle solves the subproblem: the [`REPRESENTATIVES`].
+    EveryAngle,
+    /// The one root is poorly determined for a nearly ideal geometry (see [`UNCERTAIN`]): the
+    /// root, then the [`REPRESENTATIVES`].
+    RootThenRepresentatives,
 }
 
 /// The angles tried, in this order, for a subproblem that every angle solves: 0 first, then
@@ -155,7 +169,7 @@ impl Roots {
         values: [Root::ZERO; 2],
         len: 0,
         singular: false,
-        every_angle: false,
+        tries: Tries::Roots,
     };
 
     /// Every angle (flagged singular); [`Roots::as_slice`] holds its first representative, 0.
@@ -163,7 +177,7 @@ impl Roots {
         values: [Root::ZERO; 2],
         len: 1,
         singular: true,
-        every_angle: true,
+        tries: Tries::EveryAngle,
     };
 
     /// One solution.
@@ -173,7 +187,7 @@ impl Roots {
             values: [value, Root::ZERO],
             len: 1,
             singular,
-            every_angle: false,
+            tries: Tries::Roots,
         }
     }
 
@@ -184,7 +198,7 @@ impl Roots {
             values: [a, b],
             len: 2,
             singular: false,
-            every_angle: false,
+            tries: Tries::Roots,
         }
     }
 
@@ -193,8 +207,10 @@ impl Roots {
         &self.values[..self.len as usize]
     }
 
-    /// The solutions to try: those of [`Roots::as_slice`], or for every angle the
-    /// [`REPRESENTATIVES`] (the caller keeps the first that reaches the end of the chain).
+    /// The solutions to try: those of [`Roots::as_slice`]; for every angle the
+    /// [`REPRESENTATIVES`]; for a poorly determined root ([`UNCERTAIN`]) the root and then the
+    /// representatives. In the last two cases the caller keeps the first that reaches the end of
+    /// the chain ([`Roots::first_reaching_only`]).
     ///
     /// ```
     /// use kinc_runtime::__private::subproblem::{Roots, Sp4Terms, sp4_terms};
@@ -206,21 +222,18 @@ impl Roots {
     /// ```
     #[inline]
     pub fn iter(&self) -> impl Iterator<Item = Root> + '_ {
-        let count = if self.every_angle {
-            REPRESENTATIVES.len()
-        } else {
-            self.len as usize
+        let (roots, representatives) = match self.tries {
+            Tries::Roots => (self.len as usize, 0),
+            Tries::EveryAngle => (0, REPRESENTATIVES.len()),
+            Tries::RootThenRepresentatives => (1, REPRESENTATIVES.len()),
         };
-        (0..count).map(move |i| {
-            if self.every_angle {
-                let (sin, cos) = crate::math::sin_cos(REPRESENTATIVES[i]);
-                Root {
-                    value: REPRESENTATIVES[i],
-                    sin,
-                    cos,
-                }
-            } else {
+        (0..roots + representatives).map(move |i| {
+            if i < roots {
                 self.values[i]
+            } else {
+                let value = REPRESENTATIVES[i - roots];
+                let (sin, cos) = crate::math::sin_cos(value);
+                Root { value, sin, cos }
             }
         })
     }
@@ -228,7 +241,22 @@ impl Roots {
     /// Whether every angle solves the subproblem (see [`Roots::iter`]).
     #[inline]
     pub fn every_angle(&self) -> bool {
-        self.every_angle
+        self.tries == Tries::EveryAngle
+    }
+
+    /// Whether the caller keeps only the first of [`Roots::iter`] that reaches the end of the
+    /// chain: every angle solves the subproblem, or its one root is poorly determined.
+    ///
+    /// ```
+    /// use kinc_runtime::__private::subproblem::{Sp1Terms, sp1_terms};
+    /// // The vectors' parts across the axis are 1e-4 of their size: the angle is uncertain.
+    /// let roots = sp1_terms(Sp1Terms { aa: 1e-8, bb: 1e-8, size: 1.0, ab: 1e-8, kab: 0.0 });
+    /// assert!(roots.first_reaching_only() && !roots.every_angle());
+    /// assert_eq!(roots.iter().count(), 17);
+    /// ```
+    #[inline]
+    pub fn first_reaching_only(&self) -> bool {
+        self.tries != Tries::Roots
     }
 
     /// Number of solutions.
@@ -404,8 +432,16 @@ pub fn sp1_terms(terms: Sp1Terms) -> Roots {
     }
     // (a·b, k·(a×b)) = ‖a‖‖b‖ (cos θ, sin θ).
     let inverse = 1.0 / crate::math::sqrt(aa * bb);
-    let near = smaller <= NEAR_SINGULAR * NEAR_SINGULAR * size;
-    Roots::one(Root::from_unit(ab * inverse, kab * inverse), near)
+    let root = Root::from_unit(ab * inverse, kab * inverse);
+    if smaller <= UNCERTAIN * UNCERTAIN * size {
+        return Roots {
+            values: [root, Root::ZERO],
+            len: 1,
+            singular: true,
+            tries: Tries::RootThenRepresentatives,
+        };
+    }
+    Roots::one(root, smaller <= NEAR_SINGULAR * NEAR_SINGULAR * size)
 }
 
 /// Subproblem 4: `θ` with `hᵀ·R(k, θ)·p = d`: two solutions, one (tangent, or the
@@ -491,7 +527,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
             values: [plus, minus],
             len: 2,
             singular: true,
-            every_angle: false,
+            tries: Tries::Roots,
         };
     }
     // 1 − cos² as (1 − |cos|)(1 + |cos|): no cancellation near a double root.
@@ -511,7 +547,7 @@ pub fn sp4_terms(terms: Sp4Terms) -> Roots {
         len: 2,
         // Near a double root or a degenerate (constant) equation.
         singular: sine <= NEAR_SINGULAR || r <= NEAR_SINGULAR * scale,
-        every_angle: false,
+        tries: Tries::Roots,
     }
 }
 
@@ -632,7 +668,7 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
             values: [Root::length(-b + root), Root::length(-b - root)],
             len: 2,
             singular: true,
-            every_angle: false,
+            tries: Tries::Roots,
         };
     }
     let root = crate::math::sqrt(disc);
@@ -640,7 +676,7 @@ pub fn line_sphere(a: &Vector3<f64>, h: &Vector3<f64>, d: f64) -> Roots {
         values: [Root::length(-b + root), Root::length(-b - root)],
         len: 2,
         singular: disc <= NEAR_SINGULAR * NEAR_SINGULAR * scale,
-        every_angle: false,
+        tries: Tries::Roots,
     }
 }
 

@@ -28,6 +28,11 @@ pub const INTERSECTING: f64 = 1e-3;
 /// chain's size above it, so a 0.1 mm arm is judged as a 1 m arm is.
 pub const MIN_REACH: f64 = 1e-6;
 
+/// A chain whose axes move less than this (rad or m) onto the ideal geometry of its class is
+/// that geometry (the rest is rounding in the file's numbers); beyond it the class solves an
+/// idealized geometry ([`crate::ik::Analysis::idealized`]).
+pub const IDEALIZED: f64 = 1e-12;
+
 /// Two lines whose directions' cross product is shorter than this are parallel when their
 /// distance is measured (so the distance is taken across them).
 pub const NUMERICALLY_PARALLEL: f64 = 1e-9;

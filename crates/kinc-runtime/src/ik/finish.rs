@@ -3,7 +3,7 @@
 
 use super::limits::{within_limits, within_limits_by};
 use super::nullspace::lost_rank;
-use super::refine::{ExactChain, REFINE_ITERATIONS, refine};
+use super::refine::{ExactChain, REFINE_ITERATIONS, refine, refine_in_valley};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
 use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, SINGULAR_DUPLICATE};
@@ -36,11 +36,16 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         let exact = chain
             .fk_sincos
             .is_some_and(|fk| matches(&fk(&q, sin, cos), target, chain.task));
-        let residual = if exact {
+        let mut residual = if exact {
             0.0
         } else {
             refine(&mut q, target, chain, REFINE_ITERATIONS)
         };
+        // A flagged candidate that refinement could not bring home may lie on a nearly
+        // singular valley of the exact model (an ideal geometry's singularity, calibrated).
+        if chain.idealized && singular && residual > ACCEPT {
+            residual = refine_in_valley(&mut q, target, chain);
+        }
         // Written so that a NaN residual (from a non-finite target) is rejected too.
         if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {
             continue;

@@ -1,8 +1,9 @@
 //! Refinement on the exact model: damped least squares (Levenberg–Marquardt) over the task
 //! rows, for closed-form candidates on nearly ideal geometry and for the numeric fallback.
 
+use super::nullspace::task_jacobian;
 use super::task::{Task, pose_error};
-use crate::__private::tolerance::CONVERGED;
+use crate::__private::tolerance::{ACCEPT, CONVERGED};
 use nalgebra::{SMatrix, SVector};
 
 /// The most Gauss–Newton steps spent refining one candidate.
@@ -89,6 +90,140 @@ where
     damped_least_squares(q, target, chain, iterations, 1e-12, false, Objective::Solve)
 }
 
+/// The most moves of the valley joint in [`refine_in_valley`].
+const VALLEY_STEPS: usize = 16;
+
+/// The largest move of the valley joint in one step (rad or m).
+const VALLEY_STEP: f64 = 0.5;
+
+/// A move of the valley joint smaller than this ends the search (rad or m).
+const VALLEY_MIN_STEP: f64 = 1e-9;
+
+/// The task error at which a solution found in a valley is home; above it, the valley joint
+/// moves on (the floor of a nearly flat valley is reached to about [`ACCEPT`] well before its
+/// solution is).
+const POLISHED: f64 = 1e-12;
+
+/// Gauss–Newton steps of the other joints after each move of the valley joint.
+const VALLEY_FIT: usize = 8;
+
+/// Refinement of a candidate on a nearly singular valley, where [`refine`] crawls.
+///
+/// A calibrated arm near a singularity of its ideal geometry (a UR wrist with q5 near 0) has
+/// exact solutions at the bottom of a long, curved valley of the task error: the ideal model
+/// leaves one angle to the calibration's noise, so its candidates land anywhere along the
+/// valley, and Gauss–Newton steps, linear in a curved valley, advance a little at a time. Here
+/// the joint carrying the task Jacobian's weakest direction is held while the others fit the
+/// target (a well-conditioned problem that follows the valley's curve), then moved by the
+/// Gauss–Newton step of what the others cannot fit (variable projection), until a plain
+/// refinement converges to [`POLISHED`]. Returns the task error there, or infinity when no
+/// point tried got there (`q` is then the best of them). The chain's held joint (a 7-DOF arm's
+/// caller-given joint) stays where it is.
+pub fn refine_in_valley<const N: usize, F, J>(
+    q: &mut [f64; N],
+    target: &[[f64; 4]; 4],
+    chain: &ExactChain<'_, N, F, J>,
+) -> f64
+where
+    F: Fn(&[f64; N]) -> [[f64; 4]; 4],
+    J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
+{
+    let Some(valley) = weakest_joint(&task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold))
+    else {
+        return refine(q, target, chain, REFINE_ITERATIONS);
+    };
+    // The valley joint held, and the chain's own held joint kept still (a zero column).
+    let jacobian = |q: &[f64; N]| task_jacobian(&(chain.jacobian)(q), &Task::POSE, chain.hold);
+    let held = ExactChain {
+        fk: &chain.fk,
+        jacobian,
+        task: chain.task,
+        lower: chain.lower,
+        upper: chain.upper,
+        revolute: chain.revolute,
+        hold: Some(valley),
+        idealized: chain.idealized,
+        fk_sincos: None,
+    };
+    let mut best = (f64::INFINITY, *q);
+    for _ in 0..VALLEY_STEPS {
+        // What the other joints cannot fit, and the valley joint's column beyond their span.
+        let a = task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold);
+        let e = SVector::<f64, 6>::from_iterator(
+            chain
+                .task
+                .components(&pose_error(target, &(chain.fk)(q)))
+                .chain([0.0; 6])
+                .take(6),
+        );
+        let column: SVector<f64, 6> = a.column(valley).into();
+        let mut others = a;
+        others.column_mut(valley).fill(0.0);
+        let mut gram = others.transpose() * others;
+        for i in 0..N {
+            if gram[(i, i)] == 0.0 {
+                gram[(i, i)] = 1.0;
+            }
+        }
+        let Some(fit) = gram.cholesky() else { break };
+        let across = column - others * fit.solve(&(others.transpose() * column));
+        let size = across.norm_squared();
+        let step = across.dot(&e) / size;
+        // At the bottom of a basin that is no valley (a pose just out of reach) nothing is
+        // left for the valley joint to do.
+        if !step.is_finite() || step.abs() <= VALLEY_MIN_STEP {
+            break;
+        }
+        q[valley] += step.clamp(-VALLEY_STEP, VALLEY_STEP);
+        refine(q, target, &held, VALLEY_FIT);
+        let mut trial = *q;
+        let mut error = refine(&mut trial, target, chain, VALLEY_FIT);
+        if error <= ACCEPT {
+            // Home: polished as any candidate is.
+            error = refine(&mut trial, target, chain, REFINE_ITERATIONS);
+        }
+        if error <= POLISHED {
+            best = (error, trial);
+            break;
+        }
+        // A valley leads somewhere: each move at least halves the error, or the search stops
+        // (a candidate that is not on one, such as the least-squares answer for a pose out of
+        // reach, costs one step).
+        if error.is_nan() || error >= 0.5 * best.0 {
+            break;
+        }
+        best = (error, trial);
+    }
+    *q = best.1;
+    if best.0 <= POLISHED {
+        best.0
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The joint with the largest share of the weakest direction of the task Jacobian `a` (from
+/// [`task_jacobian`]), by inverse iteration on `AᵀA`; none for a chain with no joints.
+fn weakest_joint<const N: usize>(a: &SMatrix<f64, 6, N>) -> Option<usize> {
+    let mut ata = a.transpose() * a;
+    let shift = 1e-12 * ata.trace().max(f64::MIN_POSITIVE);
+    for i in 0..N {
+        // A held joint's zero column: regular, and never the weakest.
+        ata[(i, i)] += if ata[(i, i)] == 0.0 { 1.0 } else { shift };
+    }
+    let factor = ata.cholesky()?;
+    let mut v = SVector::<f64, N>::from_element(1.0);
+    for _ in 0..4 {
+        v = factor.solve(&v);
+        let norm = v.norm();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        v /= norm;
+    }
+    (0..N).max_by(|&x, &y| v[x].abs().total_cmp(&v[y].abs()))
+}
+
 /// Forward kinematics from joint values and their sines and cosines (see
 /// [`ExactChain::fk_sincos`]).
 pub type FkSinCos<const N: usize> = fn(&[f64; N], &[f64; N], &[f64; N]) -> [[f64; 4]; 4];
@@ -114,6 +249,10 @@ where
     pub revolute: &'a [bool; N],
     /// A joint that refinement must not move (the caller-given joint of a 7-DOF arm).
     pub hold: Option<usize>,
+    /// Whether the candidates come from an idealized geometry that differs from this exact
+    /// model (a calibrated file): a flagged candidate that plain refinement cannot bring home
+    /// may then lie on a nearly singular valley ([`refine_in_valley`]).
+    pub idealized: bool,
     /// The tip pose from joint values and their sines and cosines (generated code's
     /// `fk_matrix_sc`): when given, a candidate that is already a solution is accepted without
     /// refinement or trigonometry.

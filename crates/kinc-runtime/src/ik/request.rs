@@ -546,6 +546,7 @@ impl<C: IkChain<N>, const N: usize> Solver<'_, C, N> {
             upper: &self.upper,
             revolute: &self.revolute,
             hold: self.hold,
+            idealized: false,
             fk_sincos: None,
         }
     }

@@ -65,6 +65,7 @@ fn finish_refines_dedups_and_applies_limits() {
         upper: &[TAU, 2.0],
         revolute: &[true, true],
         hold: None,
+        idealized: false,
         fk_sincos: None,
     };
     let mut raw = Candidates::<2, 4>::new();
@@ -98,6 +99,7 @@ fn numeric_finds_both_elbows() {
         upper: &[3.2, 3.2],
         revolute: &[true, true],
         hold: None,
+        idealized: false,
         fk_sincos: None,
     };
     let seeds: [[f64; 2]; 12] = seeds(chain.lower, chain.upper, chain.revolute);
@@ -192,6 +194,7 @@ impl IkChain<2> for Planar2r {
             upper: &self.upper(),
             revolute: &self.revolute(),
             hold: None,
+            idealized: false,
             fk_sincos: None,
         };
         let starts: [[f64; 2]; 16] = seeds(&self.lower(), &self.upper(), &self.revolute());

@@ -47,6 +47,15 @@ pub const DOUBLE_ROOT: f64 = 1e-18;
 /// work) and flags the solution singular when [`RANK`] says so.
 pub const NEAR_SINGULAR: f64 = 1e-6;
 
+/// Relative size (of the projections that define an angle, against their vectors) below which
+/// subproblem 1's angle is poorly determined when the plan solves an idealized geometry: a
+/// robot whose axes are off by up to ~1e-2 rad (a calibrated file) moves those projections by
+/// that much, so near a singularity the ideal model's angle can be anything (a calibrated UR
+/// with q5 near 0 leaves its q6 to the calibration's noise, and the elbow may then not reach).
+/// The caller tries the angle, then the representatives of every angle, and keeps the first
+/// that reaches the end of the chain; refinement on the exact model does the rest.
+pub const UNCERTAIN: f64 = 1e-2;
+
 /// How far (relatively) a subproblem may be from solvable for its least-squares solution to be
 /// returned, flagged singular, instead of none. Plans solve an idealized geometry; for a robot
 /// whose axes are slightly off, a pose near a workspace boundary can be just out of the ideal

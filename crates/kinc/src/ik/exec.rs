@@ -1319,8 +1319,9 @@ impl Program {
         for root in roots.iter() {
             s.thetas[theta] = root;
             self.execute(index + 1, s, singular || roots.singular, out);
-            // Every angle solves the step: one representative that reaches the tip.
-            if roots.every_angle() && out.len() > before {
+            // Every angle solves the step, or its angle is uncertain: one representative that
+            // reaches the tip.
+            if roots.first_reaching_only() && out.len() > before {
                 break;
             }
         }
@@ -1343,6 +1344,8 @@ pub struct Executor {
     upper: Vec<f64>,
     revolute: Vec<bool>,
     hold: Option<usize>,
+    /// Whether the plan solves an idealized geometry ([`Analysis::idealized`]).
+    idealized: bool,
     /// The numeric solver's restart seeds, one configuration per `dof` values.
     seeds: Vec<f64>,
 }
@@ -1388,6 +1391,7 @@ impl Executor {
             upper,
             revolute,
             hold: analysis.free,
+            idealized: analysis.idealized(),
             seeds,
         })
     }
@@ -1534,6 +1538,7 @@ impl Executor {
             upper: &limits.upper,
             revolute: &limits.revolute,
             hold: self.hold,
+            idealized: self.idealized,
             fk_sincos: None,
         }
     }

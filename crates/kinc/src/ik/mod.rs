@@ -232,6 +232,20 @@ impl Analysis {
         }
     }
 
+    /// Whether the class solves an idealized geometry that differs from the chain's by more
+    /// than rounding ([`tolerance::IDEALIZED`]): a calibrated file, whose closed-form candidates
+    /// refinement polishes on the exact model.
+    ///
+    /// ```
+    /// let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../robots/ur5e.yaml")).unwrap();
+    /// let model = kinc::front::load_str("ur5e.yaml", &text).model.unwrap();
+    /// let analysis = kinc::ik::Analysis::of(&model.main_chain().unwrap());
+    /// assert!(!analysis.idealized());
+    /// ```
+    pub fn idealized(&self) -> bool {
+        self.deviation > tolerance::IDEALIZED
+    }
+
     /// The class identifier, or `numeric`.
     pub fn class_id(&self) -> String {
         match (&self.class, self.free) {

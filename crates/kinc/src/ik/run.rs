@@ -57,8 +57,9 @@ impl Plan {
             for root in roots.iter() {
                 env.thetas[theta] = root;
                 self.execute(index + 1, env, singular || roots.singular, out);
-                // Every angle solves the step: one representative that reaches the tip.
-                if roots.every_angle() && out.len() > before {
+                // Every angle solves the step, or its angle is uncertain: one representative that
+                // reaches the tip.
+                if roots.first_reaching_only() && out.len() > before {
                     break;
                 }
             }

@@ -97,6 +97,7 @@ impl<'a> Solver<'a> {
             upper: &upper,
             revolute: &revolute,
             hold: self.analysis.free,
+            idealized: self.analysis.idealized(),
             fk_sincos: None,
         };
         let target_matrix = target.to_matrix();

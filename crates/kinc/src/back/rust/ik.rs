@@ -60,7 +60,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
     let (capacity, solve, candidates) = match &analysis.plan {
         Some(plan) => {
             let raw = Literal::usize_unsuffixed(plan.max_solutions().max(1));
-            let body = candidate_body(plan, chain);
+            let body = candidate_body(plan, chain, analysis.idealized());
             let free_param = if plan.free.is_some() {
                 quote!(free)
             } else {
@@ -108,6 +108,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
     let relations = analysis.relations.join("; ");
     let class_doc = format!(" IK class of this chain: `{class}` ({method}).");
     let with_free = analysis.free.is_some();
+    let idealized = analysis.idealized();
     let (ik_signature, ik_call, nearest_signature, nearest_call) = if with_free {
         (
             quote!(pose: &#rt::nalgebra::Isometry3<f64>, free: f64),
@@ -177,6 +178,7 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
                 upper: &Self::UPPER,
                 revolute: &Self::REVOLUTE,
                 hold: Self::FREE_JOINT,
+                idealized: #idealized,
                 fk_sincos: Some(Self::fk_matrix_sc),
             };
             #solve
@@ -283,10 +285,12 @@ fn finish_candidates(n: &Literal, raw: &Literal) -> TokenStream {
     }
 }
 
-/// The body of `ik_candidates`: the target, the free joint, then the steps.
-fn candidate_body(plan: &Plan, chain: &Chain) -> TokenStream {
+/// The body of `ik_candidates`: the target, the free joint, then the steps. For a plan over
+/// an `idealized` geometry, a subproblem 1 whose angle is uncertain tries representatives too.
+fn candidate_body(plan: &Plan, chain: &Chain, idealized: bool) -> TokenStream {
     let emitter = Emitter {
         plan,
+        idealized,
         names: Names::of(plan, chain),
         temporaries: Cell::new(0),
         bound: RefCell::new(HashMap::new()),
@@ -417,6 +421,8 @@ fn register(i: usize) -> Ident {
 /// are used more than once, vector registers to arrays (`v0`, …).
 struct Emitter<'a> {
     plan: &'a Plan,
+    /// Whether the plan solves an idealized geometry ([`Analysis::idealized`]).
+    idealized: bool,
     names: Names,
     /// Temporaries named so far.
     temporaries: Cell<usize>,
@@ -507,6 +513,12 @@ impl Emitter<'_> {
             } => {
                 let th = self.theta(*t);
                 let call = self.sp1(p1, p2, k, &mut pre);
+                if self.idealized {
+                    // The ideal model's angle may be the calibration's noise near a
+                    // singularity: the root, then representatives, until one reaches the tip.
+                    return branch(&comment, &pre, call, &th, &rest());
+                }
+                // On the exact geometry the one root is accurate, however near a singularity.
                 let rest = rest();
                 quote! {
                     #comment
@@ -878,9 +890,10 @@ fn branch(
         let roots = #call;
         let #before = out.len();
         for #th in roots.iter() {
-            // Every angle solves this step: one representative that reaches the tip. (Checked
-            // first, before `rest` shadows `roots` with the next step's.)
-            if roots.every_angle() && out.len() > #before {
+            // Every angle solves this step, or its one angle is uncertain: one representative
+            // that reaches the tip. (Checked first, before `rest` shadows `roots` with the next
+            // step's.)
+            if roots.first_reaching_only() && out.len() > #before {
                 break;
             }
             let singular = singular || roots.singular;
