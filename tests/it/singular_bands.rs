@@ -27,8 +27,9 @@ const OFFSET_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-3];
 const POSES: usize = 30;
 /// Poses (interpreter and generated counted apart) still lost in the known gap named in the
 /// test; was 1385 (135 empty, 1250 missed) before subproblems resolved near-degenerate cases,
-/// and 75 before a subproblem that every angle solves tried more than one representative.
-const KNOWN_LOST: usize = 65;
+/// 75 before a subproblem that every angle solves tried more than one representative, and 65
+/// before candidates that stalled next to a solution were walked along their valley.
+const KNOWN_LOST: usize = 56;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
 /// Calibrated UR5e poses at q5 = 0 (of 300) without a solution (the known gap named in

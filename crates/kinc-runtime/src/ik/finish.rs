@@ -6,7 +6,9 @@ use super::nullspace::lost_rank;
 use super::refine::{ExactChain, REFINE_ITERATIONS, refine, refine_in_valley};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
-use crate::__private::tolerance::{ACCEPT, DUPLICATE, EXACT, PREFILTER, SINGULAR_DUPLICATE};
+use crate::__private::tolerance::{
+    ACCEPT, DUPLICATE, EXACT, PREFILTER, SINGULAR_DUPLICATE, VALLEY_START,
+};
 use crate::subproblem::wrap;
 use nalgebra::SMatrix;
 
@@ -42,8 +44,10 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
             refine(&mut q, target, chain, REFINE_ITERATIONS)
         };
         // A flagged candidate that refinement could not bring home may lie on a nearly
-        // singular valley of the exact model (an ideal geometry's singularity, calibrated).
-        if chain.idealized && singular && residual > ACCEPT {
+        // singular valley of the exact model: anywhere along it for an idealized geometry
+        // (a calibrated arm), next to its solution on an exact one.
+        let on_valley = chain.idealized || residual <= VALLEY_START;
+        if singular && residual > ACCEPT && on_valley {
             residual = refine_in_valley(&mut q, target, chain);
         }
         // Written so that a NaN residual (from a non-finite target) is rejected too.

@@ -56,6 +56,12 @@ pub const NEAR_SINGULAR: f64 = 1e-6;
 /// that reaches the end of the chain; refinement on the exact model does the rest.
 pub const UNCERTAIN: f64 = 1e-2;
 
+/// A flagged candidate on an exact geometry whose refinement stalled within this task error
+/// is walked along the nearly singular valley it may lie on (`refine_in_valley`); one that
+/// stalled further away is, in practice, the least-squares answer for a pose out of reach, not
+/// worth the walk. (On an idealized geometry every stalled flagged candidate is walked.)
+pub const VALLEY_START: f64 = 1e-6;
+
 /// How far (relatively) a subproblem may be from solvable for its least-squares solution to be
 /// returned, flagged singular, instead of none. Plans solve an idealized geometry; for a robot
 /// whose axes are slightly off, a pose near a workspace boundary can be just out of the ideal
