@@ -119,6 +119,10 @@ pub(crate) struct Geometry {
     search: Search,
     /// `h₄·h₅`: the angle the wrist pair keeps.
     wrist_cosine: f64,
+    /// The shoulder pair's axes `h1`, `h2`: their cosine `h1·h2`, `h1 × h2` and `‖h1 × h2‖²`.
+    shoulder_cosine: f64,
+    shoulder_cross: Vector3<f64>,
+    shoulder_sin2: f64,
 }
 
 /// The first joint of the three that place the wrist point.
@@ -140,8 +144,13 @@ impl Geometry {
             *ci = point;
         }
         let h: [Vector3<f64>; 6] = h;
+        let a = first_position_joint(table.search);
+        let shoulder_cross = h[a].cross(&h[a + 1]);
         Geometry {
             wrist_cosine: h[4].dot(&h[5]),
+            shoulder_cosine: h[a].dot(&h[a + 1]),
+            shoulder_sin2: shoulder_cross.norm_squared(),
+            shoulder_cross,
             h,
             c,
             wrist: v(&table.wrist),
@@ -237,9 +246,11 @@ impl Geometry {
         let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
         let (c3, o, target) = (self.c[a + 2], self.shoulder, &reach.target);
         // Subproblem 2: R(h1, θ1)·R(h2, θ2)·(U − O) = Y − O.
-        let c12 = h1.dot(h2);
-        let cross = h1.cross(h2);
-        let sin2 = cross.norm_squared();
+        let (c12, cross, sin2) = (
+            self.shoulder_cosine,
+            &self.shoulder_cross,
+            self.shoulder_sin2,
+        );
         let moved = c3 + rotate(h3, reach.third[i], &reach.p) - o;
         let (a1, a2) = (h1.dot(target), h2.dot(&moved));
         let alpha = (a1 - c12 * a2) / sin2;
@@ -293,19 +304,39 @@ impl Geometry {
         v.dot(&goal.last_axis) - self.wrist_cosine
     }
 
-    /// Every branch's value at search angle `t`.
+    /// Every branch's value at search angle `t`: [`Geometry::error`] with the rotations the
+    /// branches share applied once (`v = R₀R₁R₂R₃h₄`, its error `v·L − h₄·h₅`). The search
+    /// joint's rotation is shared by all four branches and the third position joint's by each
+    /// pair, so only the shoulder pair's two rotations are per branch: searching joint 4,
+    /// `u = R₂R₃h₄` per pair and the error `(R₀R₁u)·L`; searching joint 1, `u = R₃h₄` per pair
+    /// and the error `(R₁R₂u)·(R₀ᵀL)`.
     pub(crate) fn values(&self, goal: &Goal, t: f64) -> [Value; 4] {
-        let reach = self.reach(goal, Turn::of(t));
+        let search = Turn::of(t);
+        let reach = self.reach(goal, search);
+        let a = first_position_joint(self.search);
+        let (h4, last) = match self.search {
+            Search::Fourth => (rotate(&self.h[3], search, &self.h[4]), goal.last_axis),
+            Search::First => (
+                self.h[4],
+                rotate(&self.h[0], search.negated(), &goal.last_axis),
+            ),
+        };
         let mut out = [Value {
             error: 0.0,
             margin: 0.0,
         }; 4];
         for i in 0..2 {
             let pair = self.shoulder_pair(&reach, i);
+            let u = rotate(&self.h[a + 2], pair.third, &h4);
             for (j, value) in out[2 * i..2 * i + 2].iter_mut().enumerate() {
                 let turns = self.turns(&reach, &pair, Self::sign(j));
+                let v = rotate(
+                    &self.h[a],
+                    turns[a],
+                    &rotate(&self.h[a + 1], turns[a + 1], &u),
+                );
                 *value = Value {
-                    error: self.error(goal, &turns),
+                    error: v.dot(&last) - self.wrist_cosine,
                     margin: pair.margin,
                 };
             }
