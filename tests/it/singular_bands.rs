@@ -501,3 +501,15 @@ fn calibrated_ur_wrists_at_q5_zero() {
     // onto the solutions).
     assert_eq!(missed, 0, "seeds not returned");
 }
+
+/// The same class of pose on another calibrated arm: a Puma 560 (spherical wrist) with its
+/// wrist exactly aligned on the calibrated geometry (q5 = 0).
+#[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
+#[test]
+fn calibrated_puma_wrists_at_q5_zero() {
+    use kinc_tests::robots::puma560_calibrated::Puma560Calibrated;
+    let (lost, missed) = wrist_singular_poses_lost::<Puma560Calibrated>(9);
+    println!("calibrated Puma 560: {lost} of 300 lost, {missed} seeds not returned");
+    assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
+    assert_eq!(missed, 0, "seeds not returned");
+}

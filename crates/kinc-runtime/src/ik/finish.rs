@@ -7,7 +7,7 @@ use super::refine::{ExactChain, REFINE_ITERATIONS, refine, refine_in_valley};
 use super::solutions::{Candidates, Sink, Solutions};
 use super::task::Task;
 use crate::__private::tolerance::{
-    ACCEPT, DUPLICATE, EXACT, PREFILTER, SINGULAR_DUPLICATE, VALLEY_START,
+    ACCEPT, DUPLICATE, EXACT, POLISHED, PREFILTER, SINGULAR_DUPLICATE, VALLEY_START,
 };
 use crate::subproblem::wrap;
 use nalgebra::SMatrix;
@@ -47,8 +47,8 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         // singular valley of the exact model: anywhere along it for an idealized geometry
         // (a calibrated arm), next to its solution on an exact one.
         let on_valley = chain.idealized || residual <= VALLEY_START;
-        if singular && residual > ACCEPT && on_valley {
-            residual = refine_in_valley(&mut q, target, chain);
+        if singular && residual > POLISHED && on_valley && refine_in_valley(&mut q, target, chain) {
+            residual = chain.task.error(target, &(chain.fk)(&q));
         }
         // Written so that a NaN residual (from a non-finite target) is rejected too.
         if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {

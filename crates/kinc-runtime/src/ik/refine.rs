@@ -3,7 +3,7 @@
 
 use super::nullspace::task_jacobian;
 use super::task::{Task, pose_error};
-use crate::__private::tolerance::{ACCEPT, CONVERGED};
+use crate::__private::tolerance::{ACCEPT, CONVERGED, POLISHED};
 use nalgebra::{SMatrix, SVector};
 
 /// The most Gauss–Newton steps spent refining one candidate.
@@ -99,11 +99,6 @@ const VALLEY_STEP: f64 = 0.5;
 /// A move of the valley joint smaller than this ends the search (rad or m).
 const VALLEY_MIN_STEP: f64 = 1e-9;
 
-/// The task error at which a solution found in a valley is home; above it, the valley joint
-/// moves on (the floor of a nearly flat valley is reached to about [`ACCEPT`] well before its
-/// solution is).
-const POLISHED: f64 = 1e-12;
-
 /// Gauss–Newton steps of the other joints after each move of the valley joint.
 const VALLEY_FIT: usize = 8;
 
@@ -116,21 +111,21 @@ const VALLEY_FIT: usize = 8;
 /// the joint carrying the task Jacobian's weakest direction is held while the others fit the
 /// target (a well-conditioned problem that follows the valley's curve), then moved by the
 /// Gauss–Newton step of what the others cannot fit (variable projection), until a plain
-/// refinement converges to [`POLISHED`]. Returns the task error there, or infinity when no
-/// point tried got there (`q` is then the best of them). The chain's held joint (a 7-DOF arm's
-/// caller-given joint) stays where it is.
+/// refinement converges to [`POLISHED`]. Returns whether it did; `q` is then that solution,
+/// and otherwise unchanged. The chain's held joint (a 7-DOF arm's caller-given joint) stays
+/// where it is.
 pub fn refine_in_valley<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],
     chain: &ExactChain<'_, N, F, J>,
-) -> f64
+) -> bool
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
     let Some(valley) = weakest_joint(&task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold))
     else {
-        return refine(q, target, chain, REFINE_ITERATIONS);
+        return false;
     };
     // The valley joint held, and the chain's own held joint kept still (a zero column).
     let jacobian = |q: &[f64; N]| task_jacobian(&(chain.jacobian)(q), &Task::POSE, chain.hold);
@@ -145,14 +140,15 @@ where
         idealized: chain.idealized,
         fk_sincos: None,
     };
-    let mut best = (f64::INFINITY, *q);
+    let mut walked = *q;
+    let mut best = f64::INFINITY;
     for _ in 0..VALLEY_STEPS {
         // What the other joints cannot fit, and the valley joint's column beyond their span.
-        let a = task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold);
+        let a = task_jacobian(&(chain.jacobian)(&walked), chain.task, chain.hold);
         let e = SVector::<f64, 6>::from_iterator(
             chain
                 .task
-                .components(&pose_error(target, &(chain.fk)(q)))
+                .components(&pose_error(target, &(chain.fk)(&walked)))
                 .chain([0.0; 6])
                 .take(6),
         );
@@ -167,39 +163,33 @@ where
         }
         let Some(fit) = gram.cholesky() else { break };
         let across = column - others * fit.solve(&(others.transpose() * column));
-        let size = across.norm_squared();
-        let step = across.dot(&e) / size;
+        let step = across.dot(&e) / across.norm_squared();
         // At the bottom of a basin that is no valley (a pose just out of reach) nothing is
         // left for the valley joint to do.
         if !step.is_finite() || step.abs() <= VALLEY_MIN_STEP {
             break;
         }
-        q[valley] += step.clamp(-VALLEY_STEP, VALLEY_STEP);
-        refine(q, target, &held, VALLEY_FIT);
-        let mut trial = *q;
+        walked[valley] += step.clamp(-VALLEY_STEP, VALLEY_STEP);
+        refine(&mut walked, target, &held, VALLEY_FIT);
+        let mut trial = walked;
         let mut error = refine(&mut trial, target, chain, VALLEY_FIT);
         if error <= ACCEPT {
-            // Home: polished as any candidate is.
+            // Near home: polished as any candidate is.
             error = refine(&mut trial, target, chain, REFINE_ITERATIONS);
         }
         if error <= POLISHED {
-            best = (error, trial);
-            break;
+            *q = trial;
+            return true;
         }
         // A valley leads somewhere: each move at least halves the error, or the search stops
         // (a candidate that is not on one, such as the least-squares answer for a pose out of
         // reach, costs one step).
-        if error.is_nan() || error >= 0.5 * best.0 {
+        if error.is_nan() || error >= 0.5 * best {
             break;
         }
-        best = (error, trial);
+        best = error;
     }
-    *q = best.1;
-    if best.0 <= POLISHED {
-        best.0
-    } else {
-        f64::INFINITY
-    }
+    false
 }
 
 /// The joint with the largest share of the weakest direction of the task Jacobian `a` (from

@@ -56,6 +56,12 @@ pub const NEAR_SINGULAR: f64 = 1e-6;
 /// that reaches the end of the chain; refinement on the exact model does the rest.
 pub const UNCERTAIN: f64 = 1e-2;
 
+/// A flagged candidate refined only to between this task error and [`ACCEPT`] may have
+/// stalled on a nearly singular valley short of its solution (along the valley the error is
+/// tiny: 1e-10 at 1e-4 rad from the solution on a calibrated Puma 560 at q5 = 0), and is
+/// walked along it (`refine_in_valley`); a walk is home when a plain refinement gets below it.
+pub const POLISHED: f64 = 1e-12;
+
 /// A flagged candidate on an exact geometry whose refinement stalled within this task error
 /// is walked along the nearly singular valley it may lie on (`refine_in_valley`); one that
 /// stalled further away is, in practice, the least-squares answer for a pose out of reach, not
