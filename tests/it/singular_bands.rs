@@ -32,11 +32,13 @@ const POSES: usize = 30;
 const KNOWN_LOST: usize = 56;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
-/// Calibrated UR5e poses at q5 = 0 (of 300) without a solution (the known gap named in
-/// `calibrated_ur_wrists_at_q5_zero`; 20 before uncertain angles tried representatives and
-/// stalled candidates were walked along the valley).
+/// Calibrated poses at and near q5 = 0 (of 2700 per arm) without a solution (the known gap
+/// named in `calibrated_ur_wrists_at_and_near_q5_zero`): measured 4 on the UR5e (one each at
+/// q5 = 0, 1e-12, -1e-9 and -1e-2) and 1 on the Puma 560. The UR5e lost 20 of its 300 at
+/// q5 = 0 before uncertain angles tried representatives and stalled candidates were walked
+/// along their valley.
 #[cfg(not(clippy))]
-const KNOWN_CALIBRATED_LOST: usize = 1;
+const KNOWN_CALIBRATED_LOST: usize = 4;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 
@@ -411,12 +413,12 @@ fn singular_and_near_singular_poses_lose_no_solution() {
     assert!(t.lost() <= KNOWN_LOST, "{}", probe.failures.join("\n"));
 }
 
-/// Checks `K` (a UR-type arm) at 300 random configurations with the wrist exactly singular
-/// (q5 = 0, where joints 4 and 6 align and only q2 + q3 + q4 + q6 is determined): the pose has
-/// exact solutions, one flagged singular, and with the source as the seed the source comes
-/// back first. Returns how many poses had no solution, and at how many the seed did not come
-/// back.
-fn wrist_singular_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usize) {
+/// Checks `K` (a 6R arm whose joint 5 aligns joints 4 and 6 at 0) at 300 random
+/// configurations with joint 5 at `q5`: at 0 the wrist is exactly singular (on a UR only
+/// q2 + q3 + q4 + q6 is determined), near it nearly. Every solution returned meets the pose,
+/// and with the source as the seed the source comes back first. Returns how many poses had no
+/// solution, and at how many the seed did not come back.
+fn wrist_poses_lost<K: InverseKinematics<6>>(seed: u64, q5: f64) -> (usize, usize) {
     let mut random = rng(seed);
     let (mut lost, mut seed_missed) = (0, 0);
     for _ in 0..300 {
@@ -424,7 +426,7 @@ fn wrist_singular_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usiz
             let (lo, hi) = (K::LOWER[j].max(-6.2), K::UPPER[j].min(6.2));
             lo + (hi - lo) * rand::RngExt::random::<f64>(&mut random)
         });
-        q[4] = 0.0;
+        q[4] = q5;
         let pose = K::fk(&q);
         let solutions = K::ik_with(&pose, 0.0);
         if solutions.as_ref().is_empty() {
@@ -467,13 +469,13 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
     };
     // Before the representatives: 114 of 3000 UR5e poses at q5 = 0 or 1e-12 had none.
     let lost = [
-        wrist_singular_poses_lost::<Ur3>(1),
-        wrist_singular_poses_lost::<Ur3e>(2),
-        wrist_singular_poses_lost::<Ur5>(3),
-        wrist_singular_poses_lost::<Ur5e>(4),
-        wrist_singular_poses_lost::<Ur10>(5),
-        wrist_singular_poses_lost::<Ur10e>(6),
-        wrist_singular_poses_lost::<Ur16e>(7),
+        wrist_poses_lost::<Ur3>(1, 0.0),
+        wrist_poses_lost::<Ur3e>(2, 0.0),
+        wrist_poses_lost::<Ur5>(3, 0.0),
+        wrist_poses_lost::<Ur5e>(4, 0.0),
+        wrist_poses_lost::<Ur10>(5, 0.0),
+        wrist_poses_lost::<Ur10e>(6, 0.0),
+        wrist_poses_lost::<Ur16e>(7, 0.0),
     ];
     println!("(lost, seed missed) per arm: {lost:?}");
     assert!(
@@ -486,30 +488,48 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
     assert_eq!(missed, 0, "seeds not returned");
 }
 
+/// Joint 5 values at and near the wrist singularity that calibrated arms are tried at.
+#[cfg(not(clippy))]
+const CALIBRATED_WRISTS: [f64; 9] = [0.0, 1e-12, -1e-9, 1e-7, -1e-6, 1e-5, -1e-4, 1e-3, -1e-2];
+
+/// Poses lost and seeds missed by `K` over [`CALIBRATED_WRISTS`], 300 poses each.
+#[cfg(not(clippy))]
+fn calibrated_wrist_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usize) {
+    let mut total = (0, 0);
+    for (i, q5) in CALIBRATED_WRISTS.into_iter().enumerate() {
+        let (lost, missed) = wrist_poses_lost::<K>(seed + 100 * i as u64, q5);
+        println!(
+            "{}: q5 = {q5:e}: {lost} of 300 lost, {missed} seeds not returned",
+            std::any::type_name::<K>()
+        );
+        total = (total.0 + lost, total.1 + missed);
+    }
+    total
+}
+
 /// Known gap, measured: on the calibrated UR5e q5 = 0 is only nearly singular on the real
 /// geometry, and the ideal model's q6 there is the calibration's noise. Uncertain angles try
 /// representatives and stalled candidates are walked along the valley (`refine_in_valley`):
-/// 1 of 300 poses still gets no solution from the plain `ik` (20 before).
+/// of the 2700 poses at and near q5 = 0, KNOWN_CALIBRATED_LOST still get no solution from the
+/// plain `ik` (20 of the 300 at q5 = 0 did before).
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
-fn calibrated_ur_wrists_at_q5_zero() {
+fn calibrated_ur_wrists_at_and_near_q5_zero() {
     use kinc_tests::robots::ur5e_calibrated::Ur5eCalibrated;
-    let (lost, missed) = wrist_singular_poses_lost::<Ur5eCalibrated>(8);
-    println!("calibrated UR5e: {lost} of 300 lost, {missed} seeds not returned");
+    let (lost, missed) = calibrated_wrist_poses_lost::<Ur5eCalibrated>(8);
     assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
     // With the source as the seed it is found (276 of 300 were not before the seed was refined
     // onto the solutions).
     assert_eq!(missed, 0, "seeds not returned");
 }
 
-/// The same class of pose on another calibrated arm: a Puma 560 (spherical wrist) with its
-/// wrist exactly aligned on the calibrated geometry (q5 = 0).
+/// The same class of pose on another calibrated arm: a Puma 560 (spherical wrist), with its
+/// wrist at and near alignment on the calibrated geometry.
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
-fn calibrated_puma_wrists_at_q5_zero() {
+fn calibrated_puma_wrists_at_and_near_q5_zero() {
     use kinc_tests::robots::puma560_calibrated::Puma560Calibrated;
-    let (lost, missed) = wrist_singular_poses_lost::<Puma560Calibrated>(9);
-    println!("calibrated Puma 560: {lost} of 300 lost, {missed} seeds not returned");
+    let (lost, missed) = calibrated_wrist_poses_lost::<Puma560Calibrated>(9);
     assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
     assert_eq!(missed, 0, "seeds not returned");
 }
