@@ -33,12 +33,13 @@ const KNOWN_LOST: usize = 56;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
 /// Calibrated poses at and near q5 = 0 (of 2700 per arm) without a solution (the known gap
-/// named in `calibrated_ur_wrists_at_and_near_q5_zero`): measured 4 on the UR5e (one each at
-/// q5 = 0, 1e-12, -1e-9 and -1e-2) and 1 on the Puma 560. The UR5e lost 20 of its 300 at
+/// named in `calibrated_ur_wrists_at_and_near_q5_zero`): measured 3 on the UR5e (one each at
+/// q5 = 0, 1e-12 and -1e-9, two of them with the elbow within 0.1 rad of straight, where no
+/// representative of q6 reaches) and 1 on the Puma 560. The UR5e lost 20 of its 300 at
 /// q5 = 0 before uncertain angles tried representatives and stalled candidates were walked
 /// along their valley.
 #[cfg(not(clippy))]
-const KNOWN_CALIBRATED_LOST: usize = 4;
+const KNOWN_CALIBRATED_LOST: usize = 3;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 

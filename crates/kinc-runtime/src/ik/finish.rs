@@ -43,11 +43,12 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         } else {
             refine(&mut q, target, chain, REFINE_ITERATIONS)
         };
-        // A flagged candidate that refinement could not bring home may lie on a nearly
-        // singular valley of the exact model: anywhere along it for an idealized geometry
-        // (a calibrated arm), next to its solution on an exact one.
-        let on_valley = chain.idealized || residual <= VALLEY_START;
-        if singular && residual > POLISHED && on_valley && refine_in_valley(&mut q, target, chain) {
+        // A candidate that refinement could not bring home may lie on a nearly singular valley
+        // of the exact model: any candidate, anywhere along it, for an idealized geometry (a
+        // calibrated arm, whose wrist the ideal model may place 0.02 rad off near a folded
+        // elbow); a flagged one next to its solution on an exact geometry.
+        let on_valley = chain.idealized || (singular && residual <= VALLEY_START);
+        if residual > POLISHED && on_valley && refine_in_valley(&mut q, target, chain) {
             residual = chain.task.error(target, &(chain.fk)(&q));
         }
         // Written so that a NaN residual (from a non-finite target) is rejected too.

@@ -240,7 +240,7 @@ where
     /// A joint that refinement must not move (the caller-given joint of a 7-DOF arm).
     pub hold: Option<usize>,
     /// Whether the candidates come from an idealized geometry that differs from this exact
-    /// model (a calibrated file): a flagged candidate that plain refinement cannot bring home
+    /// model (a calibrated file): a candidate that plain refinement cannot bring home
     /// may then lie anywhere along a nearly singular valley ([`refine_in_valley`]), not only
     /// next to its solution.
     pub idealized: bool,

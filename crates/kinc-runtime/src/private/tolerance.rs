@@ -56,7 +56,7 @@ pub const NEAR_SINGULAR: f64 = 1e-6;
 /// that reaches the end of the chain; refinement on the exact model does the rest.
 pub const UNCERTAIN: f64 = 1e-2;
 
-/// A flagged candidate refined only to between this task error and [`ACCEPT`] may have
+/// A candidate refined only to between this task error and [`ACCEPT`] may have
 /// stalled on a nearly singular valley short of its solution (along the valley the error is
 /// tiny: 1e-10 at 1e-4 rad from the solution on a calibrated Puma 560 at q5 = 0), and is
 /// walked along it (`refine_in_valley`); a walk is home when a plain refinement gets below it.
