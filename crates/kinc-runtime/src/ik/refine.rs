@@ -241,7 +241,7 @@ where
     pub hold: Option<usize>,
     /// Whether the candidates come from an idealized geometry that differs from this exact
     /// model (a calibrated file): a candidate that plain refinement cannot bring home
-    /// may then lie anywhere along a nearly singular valley ([`refine_in_valley`]), not only
+    /// may then lie anywhere along a nearly singular valley (`refine_in_valley`), not only
     /// next to its solution.
     pub idealized: bool,
     /// The tip pose from joint values and their sines and cosines (generated code's
