@@ -28,8 +28,9 @@ const POSES: usize = 30;
 /// Poses (interpreter and generated counted apart) still lost in the known gap named in the
 /// test; was 1385 (135 empty, 1250 missed) before subproblems resolved near-degenerate cases,
 /// 75 before a subproblem that every angle solves tried more than one representative, and 65
-/// before candidates that stalled next to a solution were walked along their valley.
-const KNOWN_LOST: usize = 56;
+/// before flagged candidates that stalled next to a solution (or were refined only to
+/// 1e-12..1e-10) were walked along their valley.
+const KNOWN_LOST: usize = 26;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
 /// Calibrated poses at and near q5 = 0 (of 2700 per arm) without a solution (the known gap

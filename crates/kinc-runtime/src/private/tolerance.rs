@@ -65,7 +65,7 @@ pub const POLISHED: f64 = 1e-12;
 /// A flagged candidate on an exact geometry whose refinement stalled within this task error
 /// is walked along the nearly singular valley it may lie on (`refine_in_valley`); one that
 /// stalled further away is, in practice, the least-squares answer for a pose out of reach, not
-/// worth the walk. (On an idealized geometry every stalled flagged candidate is walked.)
+/// worth the walk. (On an idealized geometry every stalled candidate is walked.)
 pub const VALLEY_START: f64 = 1e-6;
 
 /// How far (relatively) a subproblem may be from solvable for its least-squares solution to be
