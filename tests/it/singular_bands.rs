@@ -494,19 +494,22 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
 #[cfg(not(clippy))]
 const CALIBRATED_WRISTS: [f64; 9] = [0.0, 1e-12, -1e-9, 1e-7, -1e-6, 1e-5, -1e-4, 1e-3, -1e-2];
 
-/// Poses lost and seeds missed by `K` over [`CALIBRATED_WRISTS`], 300 poses each.
+/// Checks `K` over [`CALIBRATED_WRISTS`], 300 poses each: at most [`KNOWN_CALIBRATED_LOST`]
+/// poses without a solution, and the source comes back first whenever it is the seed (276 of
+/// 300 calibrated UR5e seeds at q5 = 0 did not before the seed was refined onto the solutions).
 #[cfg(not(clippy))]
-fn calibrated_wrist_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, usize) {
-    let mut total = (0, 0);
+fn check_calibrated_wrists<K: InverseKinematics<6>>(seed: u64) {
+    let (mut lost, mut missed) = (0, 0);
     for (i, q5) in CALIBRATED_WRISTS.into_iter().enumerate() {
-        let (lost, missed) = wrist_poses_lost::<K>(seed + 100 * i as u64, q5);
+        let (band_lost, band_missed) = wrist_poses_lost::<K>(seed + 100 * i as u64, q5);
         println!(
-            "{}: q5 = {q5:e}: {lost} of 300 lost, {missed} seeds not returned",
+            "{}: q5 = {q5:e}: {band_lost} of 300 lost, {band_missed} seeds not returned",
             std::any::type_name::<K>()
         );
-        total = (total.0 + lost, total.1 + missed);
+        (lost, missed) = (lost + band_lost, missed + band_missed);
     }
-    total
+    assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
+    assert_eq!(missed, 0, "seeds not returned");
 }
 
 /// Known gap, measured: on the calibrated UR5e q5 = 0 is only nearly singular on the real
@@ -517,12 +520,7 @@ fn calibrated_wrist_poses_lost<K: InverseKinematics<6>>(seed: u64) -> (usize, us
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_ur_wrists_at_and_near_q5_zero() {
-    use kinc_tests::robots::ur5e_calibrated::Ur5eCalibrated;
-    let (lost, missed) = calibrated_wrist_poses_lost::<Ur5eCalibrated>(8);
-    assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
-    // With the source as the seed it is found (276 of 300 were not before the seed was refined
-    // onto the solutions).
-    assert_eq!(missed, 0, "seeds not returned");
+    check_calibrated_wrists::<kinc_tests::robots::ur5e_calibrated::Ur5eCalibrated>(8);
 }
 
 /// The same class of pose on another calibrated arm: a Puma 560 (spherical wrist), with its
@@ -530,8 +528,5 @@ fn calibrated_ur_wrists_at_and_near_q5_zero() {
 #[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_puma_wrists_at_and_near_q5_zero() {
-    use kinc_tests::robots::puma560_calibrated::Puma560Calibrated;
-    let (lost, missed) = calibrated_wrist_poses_lost::<Puma560Calibrated>(9);
-    assert!(lost <= KNOWN_CALIBRATED_LOST, "{lost} lost");
-    assert_eq!(missed, 0, "seeds not returned");
+    check_calibrated_wrists::<kinc_tests::robots::puma560_calibrated::Puma560Calibrated>(9);
 }

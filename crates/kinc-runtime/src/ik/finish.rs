@@ -48,8 +48,8 @@ pub fn finish<const N: usize, const RAW: usize, F, J>(
         // calibrated arm, whose wrist the ideal model may place 0.02 rad off near a folded
         // elbow); a flagged one next to its solution on an exact geometry.
         let on_valley = chain.idealized || (singular && residual <= VALLEY_START);
-        if residual > POLISHED && on_valley && refine_in_valley(&mut q, target, chain) {
-            residual = chain.task.error(target, &(chain.fk)(&q));
+        if residual > POLISHED && on_valley {
+            residual = refine_in_valley(&mut q, target, chain).unwrap_or(residual);
         }
         // Written so that a NaN residual (from a non-finite target) is rejected too.
         if residual.is_nan() || residual > ACCEPT || q.iter().any(|x| !x.is_finite()) {

@@ -111,22 +111,19 @@ const VALLEY_FIT: usize = 8;
 /// the joint carrying the task Jacobian's weakest direction is held while the others fit the
 /// target (a well-conditioned problem that follows the valley's curve), then moved by the
 /// Gauss–Newton step of what the others cannot fit (variable projection), until a plain
-/// refinement converges to [`POLISHED`]. Returns whether it did; `q` is then that solution,
-/// and otherwise unchanged. The chain's held joint (a 7-DOF arm's caller-given joint) stays
+/// refinement converges to [`POLISHED`]. Returns the task error reached when it did (`q` is
+/// then that solution), and `None` otherwise (`q` unchanged). The chain's held joint (a 7-DOF arm's caller-given joint) stays
 /// where it is.
 pub fn refine_in_valley<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],
     chain: &ExactChain<'_, N, F, J>,
-) -> bool
+) -> Option<f64>
 where
     F: Fn(&[f64; N]) -> [[f64; 4]; 4],
     J: Fn(&[f64; N]) -> SMatrix<f64, 6, N>,
 {
-    let Some(valley) = weakest_joint(&task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold))
-    else {
-        return false;
-    };
+    let valley = weakest_joint(&task_jacobian(&(chain.jacobian)(q), chain.task, chain.hold))?;
     // The valley joint held, and the chain's own held joint kept still (a zero column).
     let jacobian = |q: &[f64; N]| task_jacobian(&(chain.jacobian)(q), &Task::POSE, chain.hold);
     let held = ExactChain {
@@ -179,7 +176,7 @@ where
         }
         if error <= POLISHED {
             *q = trial;
-            return true;
+            return Some(error);
         }
         // A valley leads somewhere: each move at least halves the error, or the search stops
         // (a candidate that is not on one, such as the least-squares answer for a pose out of
@@ -189,7 +186,7 @@ where
         }
         best = error;
     }
-    false
+    None
 }
 
 /// The joint with the largest share of the weakest direction of the task Jacobian `a` (from
