@@ -98,19 +98,20 @@ fn big_and_hostile_files_stay_within_budget() {
     assert!(loaded.diagnostics.is_empty(), "{}", loaded.render(false));
     assert_eq!(loaded.model.expect("valid").dof(), 20_000);
 
-    // 400k links on one base. Known gap: 18 s on a loaded machine (load 15 on 2 cores), over
-    // the 5 s target; the bound here catches only a return of the quadratic steps.
-    let text = siblings_urdf(400_000);
-    let loaded = within("400k sibling links", Duration::from_secs(120), || {
-        kinc::front::load_str("siblings.urdf", &text)
+    // 400k links on one base, read from a file as `kinc validate` reads it: 2.4 s and 425 MB
+    // for the release CLI on an idle machine, 3.3 s here (the test profile); the streaming
+    // XML reader holds one element at a time, where a whole-document tree took 320 MB more.
+    let path = std::env::temp_dir().join(format!("kinc-budget-{}.urdf", std::process::id()));
+    std::fs::write(&path, siblings_urdf(400_000)).expect("temporary file");
+    let loaded = within("400k sibling links", Duration::from_secs(20), || {
+        kinc::front::load(&path)
     });
-    drop(text);
+    let _ = std::fs::remove_file(&path);
     let model = loaded.model.expect("valid");
     let chains = within("their 400k chains", Duration::from_secs(5), || {
-        model.principal_chains()
+        model.principal_chains().count()
     });
-    assert_eq!(chains.len(), 400_000);
-    drop(chains);
+    assert_eq!(chains, 400_000);
     drop(model);
 
     // A 1 MB file whose 600 kB entity is referenced 1500 times is rejected before expansion.
@@ -142,10 +143,8 @@ fn big_and_hostile_files_stay_within_budget() {
 
     if let Some(peak) = peak_memory() {
         eprintln!("peak memory: {} MB", peak >> 20);
-        // The target is 500 MB; measured 965 MB, a known gap: the 400k-sibling file
-        // dominates, 746 MB when loaded (its 44 MB text twice, roxmltree's tree of 317 MB and
-        // the urdf_rs values read from it, about 310 MB, alive together), then 220 MB for its
-        // 400k chains. This bound catches regressions beyond that.
-        assert!(peak < 1200 << 20, "peak memory {} MB", peak >> 20);
+        // Measured 430 MB, nearly all of it the 400k-sibling file (its 44 MB text, the robot
+        // read from it and the validated model); 965 MB with a whole-document XML tree.
+        assert!(peak < 500 << 20, "peak memory {} MB", peak >> 20);
     }
 }

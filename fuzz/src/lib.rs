@@ -30,7 +30,7 @@ pub fn exercise(loaded: &Loaded) {
     };
     let _ = model.dof();
     let _ = model.main_chain();
-    let chains = model.principal_chains();
+    let chains: Vec<_> = model.principal_chains().collect();
     for chain in &chains {
         let q = vec![0.0; chain.dof()];
         let _ = (kinc::eval::fk(chain, &q), kinc::eval::jacobian(chain, &q));

@@ -67,7 +67,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let model = crate::load_model(&a.chains.file)?;
     let chains = match &a.chains.chain {
         Some(spec) => vec![args::chain(&model, Some(spec))?],
-        None => model.principal_chains(),
+        None => model.principal_chains().collect(),
     };
     let mut random = SplitMix64::new(a.seed);
     let samples = a.samples.max(1);

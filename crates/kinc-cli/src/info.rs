@@ -169,7 +169,6 @@ impl InfoReport {
             .collect();
         let chains = model
             .principal_chains()
-            .into_iter()
             .map(CompiledChain::new)
             .map(|compiled| ChainInfo::of(&compiled))
             .collect();

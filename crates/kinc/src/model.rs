@@ -278,27 +278,31 @@ impl Model {
     }
 
     /// The chains worth compiling and listing: the default chain (if declared), then the chain
-    /// from the root to each leaf, without repeats.
-    pub fn principal_chains(&self) -> Vec<Chain> {
-        let mut chains: Vec<Chain> = Vec::new();
-        let mut default_ends = None;
-        if let Some(Ok(chain)) = self.default_chain() {
-            default_ends = Some((chain.base.clone(), chain.tip.clone()));
-            chains.push(chain);
-        }
+    /// from the root to each leaf, without repeats. They are made one at a time, as the
+    /// iterator is read: a robot of many leaves need not hold them all.
+    ///
+    /// ```
+    /// let model = kinc::front::load_str("r.yaml", "name: r\nlinks: [a, b, c]\njoints:\n  - {name: j, type: fixed, parent: a, child: b}\n  - {name: k, type: fixed, parent: a, child: c}\n").model.expect("valid");
+    /// let tips: Vec<String> = model.principal_chains().map(|c| c.tip).collect();
+    /// assert_eq!(tips, ["b", "c"]);
+    /// ```
+    pub fn principal_chains(&self) -> impl Iterator<Item = Chain> + '_ {
+        let default = match self.default_chain() {
+            Some(Ok(chain)) => Some(chain),
+            _ => None,
+        };
+        let default_ends = default.as_ref().map(|c| (c.base.clone(), c.tip.clone()));
         let root = &self.root().name;
-        for leaf in self.leaves() {
+        let from_root = self.leaves().into_iter().filter_map(move |leaf| {
             let repeat = default_ends
                 .as_ref()
                 .is_some_and(|(base, tip)| base == root && *tip == leaf.name);
             if repeat {
-                continue;
+                return None;
             }
-            if let Ok(chain) = self.chain(root, &leaf.name) {
-                chains.push(chain);
-            }
-        }
-        chains
+            self.chain(root, &leaf.name).ok()
+        });
+        default.into_iter().chain(from_root)
     }
 
     /// The chain between two links or frames, for any two in the tree: it climbs from `base`

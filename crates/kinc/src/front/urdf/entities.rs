@@ -1,11 +1,14 @@
-//! A bound on internal XML entities, checked before the XML parser expands them.
+//! Internal XML entities: a bound on what they expand to, checked first, and the text each
+//! one stands for.
 //!
-//! `roxmltree` guards against entity loops and the "billion laughs" nesting, but not against
-//! one large entity referenced many times: a 1 MB file whose 600 kB entity is referenced
-//! 1500 times expands to nearly 1 GB. This scan reads the `<!ENTITY name "value">`
-//! declarations, bounds the text each one expands to (nested references included), and adds
-//! that up over every reference in the file, in one pass over the text.
+//! Loops and the "billion laughs" nesting are not the only danger: one large entity
+//! referenced many times is one too (a 1 MB file whose 600 kB entity is referenced 1500 times
+//! expands to nearly 1 GB). [`check`] reads the `<!ENTITY name "value">` declarations, bounds
+//! the text each one expands to (nested references included), and adds that up over every
+//! reference in the file, in one pass over the text. Once the total is known to be small,
+//! [`expansions`] expands each declaration for the XML reader.
 
+use super::xml::{XmlError, XmlErrorKind};
 use crate::diag::{Code, Diagnostic, SourceFile};
 use std::collections::HashMap;
 
@@ -13,7 +16,7 @@ use std::collections::HashMap;
 /// files use entities, when at all, for a few short values.
 pub const MAX_ENTITY_EXPANSION: usize = 4 << 20;
 
-/// How deeply entity values are followed; `roxmltree` rejects deeper nesting as a loop.
+/// How deeply entity values are followed; [`expansions`] rejects deeper nesting as a loop.
 const MAX_DEPTH: usize = 16;
 
 /// The longest entity name looked for after a `&`.
@@ -22,6 +25,8 @@ const MAX_NAME: usize = 256;
 /// One `<!ENTITY name "value">` declaration.
 struct Declaration<'t> {
     value: &'t str,
+    /// Byte offset of the value.
+    value_start: usize,
     /// Byte range of the whole declaration.
     start: usize,
     end: usize,
@@ -94,9 +99,88 @@ fn declarations(text: &str) -> HashMap<&str, Declaration<'_>> {
         let value_start = text.len() - after.len() + 1;
         let end = value_start + len + 1;
         let end = text[end..].find('>').map_or(end, |i| end + i + 1);
-        out.entry(name).or_insert(Declaration { value, start, end });
+        out.entry(name).or_insert(Declaration {
+            value,
+            value_start,
+            start,
+            end,
+        });
     }
     out
+}
+
+/// The text each internal entity of `text` stands for, references inside it expanded (call
+/// [`check`] first: it bounds the total). An entity that refers to itself, or to an entity
+/// that is not declared, is an error at that reference.
+pub(super) fn expansions(text: &str) -> Result<HashMap<&str, String>, XmlError> {
+    let declarations = declarations(text);
+    let mut expanded = HashMap::new();
+    // In file order, so that the error reported for a loop is always the same one.
+    let mut names: Vec<&str> = declarations.keys().copied().collect();
+    names.sort_by_key(|name| declarations[name].start);
+    for name in names {
+        expand(name, &declarations, &mut expanded, &mut Vec::new())?;
+    }
+    Ok(expanded)
+}
+
+/// Expands entity `name` into `expanded`, after the entities it refers to; `active` are the
+/// entities being expanded around it.
+fn expand<'t>(
+    name: &'t str,
+    declarations: &HashMap<&'t str, Declaration<'t>>,
+    expanded: &mut HashMap<&'t str, String>,
+    active: &mut Vec<&'t str>,
+) -> Result<(), XmlError> {
+    let Some(declaration) = declarations.get(name) else {
+        return Ok(());
+    };
+    if expanded.contains_key(name) {
+        return Ok(());
+    }
+    let reference_at = |inner: &str| {
+        let at = declaration.value.find(&format!("&{inner};")).unwrap_or(0);
+        declaration.value_start + at
+    };
+    active.push(name);
+    for inner in references(declaration.value) {
+        if active.contains(&inner) || active.len() > MAX_DEPTH {
+            let kind = XmlErrorKind::EntityLoop(inner.to_string());
+            return Err(XmlError {
+                kind,
+                at: reference_at(inner),
+            });
+        }
+        expand(inner, declarations, expanded, active)?;
+    }
+    active.pop();
+    let resolve = |inner: &str| {
+        quick_xml::escape::resolve_predefined_entity(inner)
+            .or_else(|| expanded.get(inner).map(String::as_str))
+    };
+    let value = quick_xml::escape::unescape_with(declaration.value, resolve)
+        .map(|v| v.into_owned())
+        .map_err(|e| {
+            let (kind, at) = match e {
+                quick_xml::escape::EscapeError::UnrecognizedEntity(range, inner) => (
+                    XmlErrorKind::BadReference(inner),
+                    range.start.saturating_sub(1),
+                ),
+                quick_xml::escape::EscapeError::UnterminatedEntity(range) => {
+                    (XmlErrorKind::BadReference(String::new()), range.start)
+                }
+                quick_xml::escape::EscapeError::InvalidCharRef(_) => {
+                    let at = declaration.value.find("&#").unwrap_or(0);
+                    (XmlErrorKind::BadReference(String::new()), at)
+                }
+            };
+            XmlError {
+                kind,
+                at: declaration.value_start + at,
+            }
+        })?;
+    expanded.insert(name, value);
+    Ok(())
 }
 
 /// An upper bound on the bytes entity `name` expands to, memoised in `sizes`.

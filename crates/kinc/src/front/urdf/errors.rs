@@ -1,42 +1,36 @@
-//! XML syntax errors mapped to located diagnostics with hints.
+//! Malformed XML mapped to located diagnostics with hints.
 
 use super::XACRO_HINT;
+use super::xml::{XmlError, XmlErrorKind};
 use crate::diag::{Code, Diagnostic, SourceFile};
 
-pub(super) fn xml_error(source: &SourceFile, error: &roxmltree::Error) -> Diagnostic {
-    use roxmltree::Error as E;
-    if let E::NoRootNode = error {
-        // Only a declaration, comments or a DTD: nothing to read.
-        return crate::front::empty::empty_file(source, "holds no XML element");
-    }
-    let pos = error.pos();
-    let span = match error {
-        // These carry no position: point at the end of the text, where the file stops.
-        E::UnexpectedEndOfStream | E::UnclosedRootNode => {
+pub(super) fn xml_error(source: &SourceFile, error: &XmlError) -> Diagnostic {
+    use XmlErrorKind as K;
+    let span = match &error.kind {
+        K::NoRoot => {
+            // Only a declaration, comments or a DTD: nothing to read.
+            return crate::front::empty::empty_file(source, "holds no XML element");
+        }
+        // The text stops too early: point at its last character, where the file stops.
+        K::EndOfText(_) => {
             let end = source.text.trim_end().len();
             source.span(end.saturating_sub(1), end)
         }
-        _ => source.span_at(pos.row as usize, pos.col as usize, 1),
+        _ => source.span(error.at, error.at.saturating_add(1)),
     };
-    // An unknown prefix is reported just after the `<` of its element: point at the element.
-    let span = match error {
-        E::UnknownNamespace(..)
-            if span.start > 0 && source.text.get(span.start - 1..span.start) == Some("<") =>
-        {
-            source.span(span.start - 1, span.end)
-        }
-        _ => span,
-    };
-    // roxmltree's messages end in " at row:col"; the span says that already.
-    let text = error.to_string().replace(&format!(" at {pos}"), "");
-    let hint = match error {
-        E::UnexpectedEndOfStream | E::UnclosedRootNode => {
-            Some("the file ends early: is it truncated? Every element must be closed, ending with </robot>".to_string())
-        }
-        E::UnexpectedCloseTag(expected, actual, _) => Some(format!(
-            "close <{expected}> (with </{expected}> or by ending its start tag with `/>`) before </{actual}>"
-        )),
-        E::UnknownNamespace(prefix, _) if prefix == "xacro" => {
+    let (message, hint) = match &error.kind {
+        K::NoRoot => unreachable!("returned above"),
+        K::EndOfText(what) => (
+            what.clone(),
+            "the file ends early: is it truncated? Every element must be closed, ending with </robot>".to_string(),
+        ),
+        K::MismatchedEnd { expected, found } => (
+            format!("</{found}> closes <{expected}>"),
+            format!(
+                "close <{expected}> (with </{expected}> or by ending its start tag with `/>`) before </{found}>"
+            ),
+        ),
+        K::UnknownPrefix(prefix) if prefix == "xacro" => {
             return Diagnostic::error(
                 Code::Syntax,
                 format!("`{}` uses xacro, which is not URDF", source.path),
@@ -44,19 +38,50 @@ pub(super) fn xml_error(source: &SourceFile, error: &roxmltree::Error) -> Diagno
             )
             .with_hint(XACRO_HINT);
         }
-        E::UnknownNamespace(prefix, _) => Some(format!(
-            "declare the prefix on <robot>: xmlns:{prefix}=\"...\""
-        )),
-        E::UnknownEntityReference(..) | E::MalformedEntityReference(_) => {
-            Some("write a literal `&` as `&amp;`".to_string())
-        }
-        E::InvalidAttributeValue(_) => Some("write a literal `<` as `&lt;`".to_string()),
-        E::DuplicatedAttribute(name, _) => Some(format!("remove one of the two `{name}`")),
-        E::InvalidComment(_) => Some("a comment cannot contain `--`".to_string()),
-        _ => None,
+        K::UnknownPrefix(prefix) => (
+            format!("the prefix `{prefix}` is not declared"),
+            format!("declare the prefix on <robot>: xmlns:{prefix}=\"...\""),
+        ),
+        K::BadReference(name) if name.is_empty() => (
+            "a `&` that starts no entity or character reference".to_string(),
+            "write a literal `&` as `&amp;`".to_string(),
+        ),
+        K::BadReference(name) => (
+            format!("the entity `&{name};` is not declared"),
+            "write a literal `&` as `&amp;`".to_string(),
+        ),
+        K::LessThanInValue => (
+            "a `<` in an attribute value".to_string(),
+            "write a literal `<` as `&lt;`".to_string(),
+        ),
+        K::DuplicateAttribute(name) => (
+            format!("the attribute `{name}` appears twice"),
+            format!("remove one of the two `{name}`"),
+        ),
+        K::BadComment => (
+            "`--` inside a comment".to_string(),
+            "a comment cannot contain `--`".to_string(),
+        ),
+        K::SecondRoot => (
+            "a second root element".to_string(),
+            "a file holds one <robot>: put every <link> and <joint> inside it".to_string(),
+        ),
+        K::TextOutsideRoot => (
+            "text outside the root element".to_string(),
+            "remove it, or put it in a comment <!-- ... -->".to_string(),
+        ),
+        K::EntityLoop(name) => (
+            format!("the entity `&{name};` refers to itself or nests too deep"),
+            "write the text out: robot files need no nested entities".to_string(),
+        ),
+        K::MarkupEntity(name) => (
+            format!("the entity `&{name};` holds elements, which kinc does not expand"),
+            "write the elements out, or generate them with xacro macros".to_string(),
+        ),
+        K::Other(message) => (
+            message.clone(),
+            "check the XML here: every element closed, every attribute value quoted, and every `<?...?>` and `<!--...-->` ended".to_string(),
+        ),
     };
-    let hint = hint.unwrap_or_else(|| {
-        "check the XML here: every element closed, every attribute value quoted, and every `<?...?>` and `<!--...-->` ended".to_string()
-    });
-    Diagnostic::error(Code::Syntax, format!("malformed XML: {text}"), span).with_hint(hint)
+    Diagnostic::error(Code::Syntax, format!("malformed XML: {message}"), span).with_hint(hint)
 }

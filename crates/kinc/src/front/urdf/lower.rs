@@ -1,34 +1,36 @@
 //! Lowering: `urdf_rs` values (plus, when read from a file, their locations) to kinc's IR.
 
-use super::read::{JointLocation, Located};
+use super::read::JointLocation;
 use crate::diag::Span;
 use crate::front::expand;
 use crate::geom::Frame;
 use crate::ir::{Joint, JointKind, Limits, Link, Mimic, Robot};
 use nalgebra::Vector3;
 
-pub(super) fn lower(urdf: &urdf_rs::Robot, located: Option<&Located>) -> Robot {
+/// A robot held as `urdf_rs` values, with no locations.
+pub(super) fn lower(urdf: &urdf_rs::Robot) -> Robot {
     let mut robot = Robot::new(urdf.name.clone());
-    robot.span = located.map_or(Span::NONE, |l| l.robot);
     robot.links.reserve_exact(urdf.links.len());
     robot.joints.reserve_exact(urdf.joints.len());
-    for (i, link) in urdf.links.iter().enumerate() {
-        let span = located
-            .and_then(|l| l.links.get(i))
-            .copied()
-            .unwrap_or(Span::NONE);
+    for link in &urdf.links {
         robot.links.push(Link {
             name: link.name.clone(),
-            span,
+            span: Span::NONE,
         });
     }
-    for (i, joint) in urdf.joints.iter().enumerate() {
-        lower_joint(joint, located.and_then(|l| l.joints.get(i)), &mut robot);
+    for joint in &urdf.joints {
+        lower_joint(joint, None, &mut robot);
     }
     robot
 }
 
-fn lower_joint(urdf: &urdf_rs::Joint, location: Option<&JointLocation>, robot: &mut Robot) {
+/// Adds a joint (several, for a planar or floating joint, with the links between them) to
+/// `robot`, located when read from a file.
+pub(super) fn lower_joint(
+    urdf: &urdf_rs::Joint,
+    location: Option<&JointLocation>,
+    robot: &mut Robot,
+) {
     use urdf_rs::JointType as T;
     let kind = match urdf.joint_type {
         T::Revolute => JointKind::Revolute,

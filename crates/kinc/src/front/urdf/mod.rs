@@ -1,18 +1,20 @@
 //! URDF front-end: strict about numbers, tolerant of everything ROS files carry.
 //!
-//! Reading happens in two steps that share one data model, [`urdf_rs::Robot`]:
+//! Reading happens in two steps that share one data model, `urdf_rs` values:
 //!
-//! 1. **The located pass** walks the XML tree built by `roxmltree` (which keeps byte ranges)
-//!    and fills `urdf_rs` values, recording in a side table where each link and joint and its
-//!    `<parent>`, `<child>`, `<axis>`, `<limit>` and `<mimic>` are. Every problem it finds is a
-//!    [`Diagnostic`] with the file, line and column of the element or attribute, and a hint.
-//! 2. **The lowering** turns the `urdf_rs` robot into kinc's [`Robot`] IR, carrying the spans
+//! 1. **The located pass** reads the XML as a stream (`xml`, over `quick-xml`): each element
+//!    under `<robot>` is handed over as a small tree of its own, filled into a `urdf_rs` value,
+//!    and lowered at once, so the file is never held as a whole-document tree. Every problem
+//!    it finds is a [`Diagnostic`] with the file, line and column of the element or
+//!    attribute, and a hint.
+//! 2. **The lowering** turns each `urdf_rs` link and joint into kinc's [`Robot`] IR, carrying
+//!    the spans of the joint and its `<parent>`, `<child>`, `<axis>`, `<limit>` and `<mimic>`
 //!    along so that [`crate::valid::validate`] (duplicates, unknown links, cycles, zero axes,
 //!    inverted limits, mimic problems) points at the right line. [`from_urdf_rs`] runs the
-//!    same lowering, without locations, for robots already held as `urdf_rs` values.
+//!    same lowering, without locations, for robots already held as [`urdf_rs::Robot`].
 //!
-//! The located pass is in `read`, the lowering in `lower`, the diagnostics of malformed XML in
-//! `errors`; this module holds the two entry points.
+//! The stream is in `xml`, the located pass in `read`, the lowering in `lower`, the
+//! diagnostics of malformed XML in `errors`; this module holds the two entry points.
 //!
 //! # What is checked here
 //!
@@ -81,10 +83,10 @@ mod lower;
 mod read;
 #[cfg(test)]
 mod tests;
+mod xml;
 
 use crate::diag::{Diagnostic, SourceFile};
 use crate::ir::Robot;
-use roxmltree::{Document, ParsingOptions};
 
 /// The `urdf-rs` crate kinc uses as its URDF data model, re-exported so that callers of
 /// [`from_urdf_rs`] use the same version.
@@ -114,24 +116,12 @@ const XACRO_HINT: &str = "name it .urdf.xacro and kinc expands it (with --packag
 /// ```
 pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
     entities::check(source).map_err(|d| vec![d])?;
-    let options = ParsingOptions {
-        allow_dtd: true,
-        ..ParsingOptions::default()
-    };
-    let document = Document::parse_with_options(&source.text, options)
-        .map_err(|e| vec![errors::xml_error(source, &e)])?;
+    let malformed = |e: xml::XmlError| vec![errors::xml_error(source, &e)];
+    let expansions = entities::expansions(&source.text).map_err(malformed)?;
     let mut reader = read::Reader::new(source);
-    let read = reader.document(&document);
-    // The XML tree is the largest thing held (several times the text): free it before lowering.
-    drop(document);
-    // Report in file order, whatever order the checks ran in.
-    reader.diagnostics.sort_by_key(|d| d.span.start);
-    match read {
-        Some((urdf, located)) if !crate::diag::has_errors(&reader.diagnostics) => {
-            Ok((lower::lower(&urdf, Some(&located)), reader.diagnostics))
-        }
-        _ => Err(reader.diagnostics),
-    }
+    let document =
+        xml::read(&source.text, &expansions, |visit| reader.visit(visit)).map_err(malformed)?;
+    reader.finish(document)
 }
 
 /// Lowers a robot already read by `urdf-rs` into IR, with no source locations.
@@ -163,5 +153,5 @@ pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagno
 /// assert_eq!(model.dof(), 1);
 /// ```
 pub fn from_urdf_rs(robot: &urdf_rs::Robot) -> Robot {
-    lower::lower(robot, None)
+    lower::lower(robot)
 }

@@ -1,21 +1,15 @@
-//! The located pass: the XML tree (from `roxmltree`, which keeps byte ranges) read into
-//! `urdf_rs` values, with a side table of where each link and joint and its parts are, and a
-//! located diagnostic for every problem.
+//! The located pass: the elements of the XML stream (see [`super::xml`]) read one by one into
+//! `urdf_rs` values, each lowered into the IR robot at once with where it and its parts are,
+//! and a located diagnostic for every problem.
 
 use super::XACRO_HINT;
+use super::lower;
+use super::xml::{Attribute, Document, Element, Visit};
 use crate::diag::{Code, Diagnostic, SourceFile, Span, did_you_mean};
 use crate::front::expand::JOINT_TYPES;
+use crate::ir::{Link, Robot};
 use crate::tolerance;
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion};
-use roxmltree::{Attribute, Document, Node};
-
-/// Where the parts of a robot are, parallel to the vectors of a `urdf_rs::Robot`.
-#[derive(Debug, Default)]
-pub(super) struct Located {
-    pub(super) robot: Span,
-    pub(super) links: Vec<Span>,
-    pub(super) joints: Vec<JointLocation>,
-}
 
 /// Where the parts of one joint are, and what `urdf_rs::Joint` cannot say.
 #[derive(Debug, Default)]
@@ -40,9 +34,13 @@ pub(super) struct JointLocation {
 pub(super) struct Reader<'s> {
     source: &'s SourceFile,
     /// Every problem found so far.
-    pub(super) diagnostics: Vec<Diagnostic>,
+    diagnostics: Vec<Diagnostic>,
     /// The URDF version declared on `<robot>` (1.0 when absent).
     version: (u32, u32),
+    /// The robot read so far.
+    robot: Robot,
+    /// The namespace of `<robot>`, when the root is one: its children in it are read.
+    robot_namespace: Option<Option<String>>,
 }
 
 /// What kind of joint the located pass found, before it becomes a `urdf_rs::JointType`.
@@ -63,7 +61,54 @@ impl<'s> Reader<'s> {
             source,
             diagnostics: Vec::new(),
             version: (1, 0),
+            robot: Robot::new(String::new()),
+            robot_namespace: None,
         }
+    }
+
+    /// Reads one element of the stream.
+    pub(super) fn visit(&mut self, visit: Visit) {
+        match visit {
+            Visit::Root(root) if root.name == "robot" => self.robot(&root),
+            Visit::Root(root) => self.not_a_robot(&root),
+            Visit::Child(child) if self.robot_namespace.as_ref() == Some(&child.namespace) => {
+                match child.name {
+                    "link" => self.link(&child),
+                    "joint" => self.joint(&child),
+                    _ => self.unknown_element(&child, "robot", &["link", "joint"]),
+                }
+            }
+            Visit::Child(_) => {}
+        }
+    }
+
+    /// The robot, or every error found; a xacro file's one error is reported alone.
+    pub(super) fn finish(
+        mut self,
+        document: Document,
+    ) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
+        if let Some(tag) = document.xacro {
+            let span = self.source.span(tag.start, tag.end);
+            let name = qualified_name(&self.source.text, tag.start);
+            let error = Diagnostic::error(
+                Code::Syntax,
+                format!(
+                    "<{name}> is a xacro instruction: `{}` is a xacro file that has not been expanded",
+                    self.source.path
+                ),
+                span,
+            )
+            .with_hint(XACRO_HINT);
+            return Err(vec![error]);
+        }
+        // Report in file order, whatever order the checks ran in.
+        self.diagnostics.sort_by_key(|d| d.span.start);
+        if self.robot_namespace.is_none() || crate::diag::has_errors(&self.diagnostics) {
+            return Err(self.diagnostics);
+        }
+        self.robot.links.shrink_to_fit();
+        self.robot.joints.shrink_to_fit();
+        Ok((self.robot, self.diagnostics))
     }
 
     fn error(&mut self, code: Code, message: String, span: Span, hint: impl Into<String>) {
@@ -77,15 +122,13 @@ impl<'s> Reader<'s> {
     }
 
     /// The span of an element's start tag (`<joint name="j" type="fixed">`).
-    fn tag_span(&self, node: Node) -> Span {
-        let range = node.range();
-        let end = start_tag_end(&self.source.text, range.start, range.end);
-        self.source.span(range.start, end)
+    fn tag_span(&self, element: &Element) -> Span {
+        self.source.span(element.tag.start, element.tag.end)
     }
 
     /// The span of an attribute's value (the whole attribute when the value is empty).
     fn value_span(&self, attribute: &Attribute) -> Span {
-        let range = attribute.range_value();
+        let range = &attribute.raw;
         if range.is_empty() {
             let whole = attribute.range();
             self.source.span(whole.start, whole.end)
@@ -97,7 +140,7 @@ impl<'s> Reader<'s> {
     /// The span of the token at byte `offset` (of `len` bytes) within an attribute's value,
     /// when the source text is the value as read (no entities or line ends normalised).
     fn token_span(&self, attribute: &Attribute, offset: usize, len: usize) -> Span {
-        let range = attribute.range_value();
+        let range = &attribute.raw;
         if self.source.text.get(range.clone()) == Some(attribute.value()) {
             let start = range.start.saturating_add(offset);
             self.source.span(start, start.saturating_add(len))
@@ -106,64 +149,35 @@ impl<'s> Reader<'s> {
         }
     }
 
-    pub(super) fn document(&mut self, document: &Document) -> Option<(urdf_rs::Robot, Located)> {
-        let root = document.root_element();
-        if let Some(xacro) = document
-            .descendants()
-            .find(|n| n.is_element() && n.tag_name().namespace().is_some_and(is_xacro))
-        {
-            let span = self.tag_span(xacro);
-            let name = qualified_name(&self.source.text, xacro.range().start);
-            self.error(
-                Code::Syntax,
-                format!(
-                    "<{name}> is a xacro instruction: `{}` is a xacro file that has not been expanded",
-                    self.source.path
-                ),
-                span,
-                XACRO_HINT,
-            );
-            return None;
-        }
-        if root.tag_name().name() != "robot" {
-            let span = self.tag_span(root);
-            let found = qualified_name(&self.source.text, root.range().start);
-            let hint = if found == "sdf" {
-                "this is an SDFormat file; kinc reads URDF, whose root element is <robot name=\"...\">"
-            } else {
-                "a URDF file's root element is <robot name=\"...\">"
-            };
-            self.error(
-                Code::NotARobot,
-                format!("the root element is <{found}>, not <robot>"),
-                span,
-                hint,
-            );
-            return None;
-        }
-        Some(self.robot(root))
+    /// Reports a root element other than `<robot>`.
+    fn not_a_robot(&mut self, root: &Element) {
+        let span = self.tag_span(root);
+        let found = qualified_name(&self.source.text, root.tag.start);
+        let hint = if found == "sdf" {
+            "this is an SDFormat file; kinc reads URDF, whose root element is <robot name=\"...\">"
+        } else {
+            "a URDF file's root element is <robot name=\"...\">"
+        };
+        self.error(
+            Code::NotARobot,
+            format!("the root element is <{found}>, not <robot>"),
+            span,
+            hint,
+        );
     }
 
-    fn robot(&mut self, root: Node) -> (urdf_rs::Robot, Located) {
+    /// Reads `<robot>`'s attributes; its children follow one by one.
+    fn robot(&mut self, root: &Element) {
         let tag = self.tag_span(root);
-        let mut located = Located {
-            robot: tag,
-            ..Located::default()
-        };
-        let mut robot = urdf_rs::Robot {
-            name: String::new(),
-            version: None,
-            links: Vec::new(),
-            joints: Vec::new(),
-            materials: Vec::new(),
-        };
-        match attribute(root, "name") {
+        self.robot_namespace = Some(root.namespace.clone());
+        self.robot.span = tag;
+        match root.attribute("name") {
             Some(name) if !name.value().is_empty() => {
-                robot.name = name.value().to_string();
-                located.robot = self.value_span(&name);
+                self.robot.name = name.value().to_string();
+                self.robot.span = self.value_span(name);
             }
             Some(name) => {
-                let span = self.value_span(&name);
+                let span = self.value_span(name);
                 self.error(
                     Code::MissingAttribute,
                     "<robot> has an empty `name`".into(),
@@ -178,12 +192,11 @@ impl<'s> Reader<'s> {
                 "name the robot: <robot name=\"my_robot\">",
             ),
         }
-        if let Some(version) = attribute(root, "version") {
-            robot.version = Some(version.value().to_string());
+        if let Some(version) = root.attribute("version") {
             match parse_version(version.value()) {
                 Some(v) => self.version = v,
                 None => {
-                    let span = self.value_span(&version);
+                    let span = self.value_span(version);
                     self.warning(
                         Code::BadValue,
                         format!(
@@ -197,44 +210,32 @@ impl<'s> Reader<'s> {
             }
         }
         self.unknown_attributes(root, "robot", &["name", "version"]);
-        // Sized once: a robot of many links would otherwise be copied by doubling.
-        let count = |tag: &str| elements(root).filter(|e| e.has_tag_name(tag)).count();
-        let (links, joints) = (count("link"), count("joint"));
-        robot.links.reserve_exact(links);
-        located.links.reserve_exact(links);
-        robot.joints.reserve_exact(joints);
-        located.joints.reserve_exact(joints);
-        for child in elements(root) {
-            match child.tag_name().name() {
-                "link" => self.link(child, &mut robot, &mut located),
-                "joint" => self.joint(child, &mut robot, &mut located),
-                _ => self.unknown_element(child, "robot", &["link", "joint"]),
-            }
-        }
-        (robot, located)
+        // Sized once, from a count of the tags in the text (a few more when comments or
+        // transmissions hold some): a robot of many links would otherwise be copied by doubling.
+        let text = &self.source.text[root.tag.end..];
+        self.robot
+            .links
+            .reserve_exact(text.matches("<link").count());
+        self.robot
+            .joints
+            .reserve_exact(text.matches("<joint").count());
     }
 
-    fn link(&mut self, node: Node, robot: &mut urdf_rs::Robot, located: &mut Located) {
+    fn link(&mut self, node: &Element) {
         let span = self.tag_span(node);
         self.unknown_attributes(node, "link", &["name"]);
         let Some(name) = self.name(node, "link", span) else {
             return;
         };
-        robot.links.push(urdf_rs::Link {
-            name,
-            inertial: urdf_rs::Inertial::default(),
-            visual: Vec::new(),
-            collision: Vec::new(),
-        });
-        located.links.push(span);
+        self.robot.links.push(Link { name, span });
     }
 
     /// The required, non-empty `name` of a link or joint.
-    fn name(&mut self, node: Node, element: &str, span: Span) -> Option<String> {
-        match attribute(node, "name") {
+    fn name(&mut self, node: &Element, element: &str, span: Span) -> Option<String> {
+        match node.attribute("name") {
             Some(name) if !name.value().is_empty() => Some(name.value().to_string()),
             Some(name) => {
-                let at = self.value_span(&name);
+                let at = self.value_span(name);
                 self.error(
                     Code::MissingAttribute,
                     format!("<{element}> has an empty `name`"),
@@ -255,7 +256,7 @@ impl<'s> Reader<'s> {
         }
     }
 
-    fn joint(&mut self, node: Node, robot: &mut urdf_rs::Robot, located: &mut Located) {
+    fn joint(&mut self, node: &Element) {
         let span = self.tag_span(node);
         self.unknown_attributes(node, "joint", &["name", "type"]);
         let name = self.name(node, "joint", span);
@@ -276,24 +277,24 @@ impl<'s> Reader<'s> {
         let parent = self.link_reference(node, "parent", &owner, span);
         let child = self.link_reference(node, "child", &owner, span);
         let mut origin = urdf_rs::Pose::default();
-        if let Some(element) = first_element(node, "origin") {
+        if let Some(element) = node.first_element("origin") {
             let rotation;
             (origin, rotation) = self.origin(element, &owner);
             location.rotation = rotation.map(Box::new);
         }
         let mut axis = urdf_rs::Axis::default();
-        if let Some(element) = first_element(node, "axis") {
+        if let Some(element) = node.first_element("axis") {
             self.unknown_attributes(element, "axis", &["xyz"]);
             location.axis = Some(self.tag_span(element));
-            if let Some(xyz) = attribute(element, "xyz") {
-                location.axis = Some(self.value_span(&xyz));
+            if let Some(xyz) = element.attribute("xyz") {
+                location.axis = Some(self.value_span(xyz));
                 let what = format!("<axis xyz> of {owner}");
-                if let Some(v) = self.vector3(&xyz, &what, "0 0 1") {
+                if let Some(v) = self.vector3(xyz, &what, "0 0 1") {
                     axis.xyz = urdf_rs::Vec3(v);
                 }
             }
         }
-        let mimic = first_element(node, "mimic").and_then(|element| {
+        let mimic = node.first_element("mimic").and_then(|element| {
             location.mimic = Some(self.tag_span(element));
             self.mimic(element, &owner)
         });
@@ -307,7 +308,7 @@ impl<'s> Reader<'s> {
             );
         }
         let mut limit = no_limit();
-        match first_element(node, "limit") {
+        match node.first_element("limit") {
             Some(element) => {
                 location.limit = Some(self.tag_span(element));
                 limit = self.limit(element, &owner, moving, mimic.is_some());
@@ -329,7 +330,7 @@ impl<'s> Reader<'s> {
             None => {}
         }
         self.repeated_elements(node, &owner);
-        for child in elements(node) {
+        for child in node.elements() {
             let known = [
                 "origin",
                 "parent",
@@ -341,7 +342,7 @@ impl<'s> Reader<'s> {
                 "dynamics",
                 "safety_controller",
             ];
-            if !known.contains(&child.tag_name().name()) {
+            if !known.contains(&child.name) {
                 self.unknown_element(
                     child,
                     "joint",
@@ -356,7 +357,7 @@ impl<'s> Reader<'s> {
         };
         location.parent = parent_span;
         location.child = child_span;
-        robot.joints.push(urdf_rs::Joint {
+        let joint = urdf_rs::Joint {
             name,
             joint_type,
             origin,
@@ -368,13 +369,18 @@ impl<'s> Reader<'s> {
             dynamics: None,
             mimic,
             safety_controller: None,
-        });
-        located.joints.push(location);
+        };
+        lower::lower_joint(&joint, Some(&location), &mut self.robot);
     }
 
-    fn joint_type(&mut self, node: Node, owner: &str, span: Span) -> Option<urdf_rs::JointType> {
+    fn joint_type(
+        &mut self,
+        node: &Element,
+        owner: &str,
+        span: Span,
+    ) -> Option<urdf_rs::JointType> {
         use urdf_rs::JointType as T;
-        let Some(kind) = attribute(node, "type") else {
+        let Some(kind) = node.attribute("type") else {
             self.error(
                 Code::MissingAttribute,
                 format!("{owner} has no `type` attribute"),
@@ -391,7 +397,7 @@ impl<'s> Reader<'s> {
             "planar" => Some(T::Planar),
             "floating" => Some(T::Floating),
             other => {
-                let at = self.value_span(&kind);
+                let at = self.value_span(kind);
                 let hint = match did_you_mean(other, JOINT_TYPES) {
                     Some(s) if s != other => format!("did you mean `{s}`?"),
                     _ if other == "spherical" => format!(
@@ -414,12 +420,12 @@ impl<'s> Reader<'s> {
     /// The `link` of a joint's `<parent>` or `<child>`, with the span of its value.
     fn link_reference(
         &mut self,
-        joint: Node,
+        joint: &Element,
         element: &str,
         owner: &str,
         span: Span,
     ) -> Option<(String, Span)> {
-        let Some(node) = first_element(joint, element) else {
+        let Some(node) = joint.first_element(element) else {
             self.error(
                 Code::MissingAttribute,
                 format!("{owner} has no <{element}> element"),
@@ -429,9 +435,9 @@ impl<'s> Reader<'s> {
             return None;
         };
         self.unknown_attributes(node, element, &["link"]);
-        match attribute(node, "link") {
+        match node.attribute("link") {
             Some(link) if !link.value().is_empty() => {
-                Some((link.value().to_string(), self.value_span(&link)))
+                Some((link.value().to_string(), self.value_span(link)))
             }
             _ => {
                 let at = self.tag_span(node);
@@ -447,26 +453,26 @@ impl<'s> Reader<'s> {
     }
 
     /// An `<origin>`: its pose, and the exact rotation when given as `quat_xyzw`.
-    fn origin(&mut self, node: Node, owner: &str) -> (urdf_rs::Pose, Option<Matrix3<f64>>) {
+    fn origin(&mut self, node: &Element, owner: &str) -> (urdf_rs::Pose, Option<Matrix3<f64>>) {
         self.unknown_attributes(node, "origin", &["xyz", "rpy", "quat_xyzw"]);
         let mut pose = urdf_rs::Pose::default();
-        if let Some(xyz) = attribute(node, "xyz") {
+        if let Some(xyz) = node.attribute("xyz") {
             let what = format!("<origin xyz> of {owner}");
-            if let Some(v) = self.vector3(&xyz, &what, "0 0 0.1") {
+            if let Some(v) = self.vector3(xyz, &what, "0 0 0.1") {
                 pose.xyz = urdf_rs::Vec3(v);
             }
         }
-        let rpy = attribute(node, "rpy");
+        let rpy = node.attribute("rpy");
         if let Some(rpy) = &rpy {
             let what = format!("<origin rpy> of {owner}");
             if let Some(v) = self.vector3(rpy, &what, "0 0 1.5708") {
                 pose.rpy = urdf_rs::Vec3(v);
             }
         }
-        let Some(quat) = attribute(node, "quat_xyzw") else {
+        let Some(quat) = node.attribute("quat_xyzw") else {
             return (pose, None);
         };
-        let span = self.value_span(&quat);
+        let span = self.value_span(quat);
         if self.version < (1, 1) {
             self.warning(
                 Code::UnknownKey,
@@ -477,7 +483,7 @@ impl<'s> Reader<'s> {
             return (pose, None);
         }
         let what = format!("<origin quat_xyzw> of {owner}");
-        let Some(q) = self.numbers(&quat, &what, 4, "0 0 0 1") else {
+        let Some(q) = self.numbers(quat, &what, 4, "0 0 0 1") else {
             return (pose, None);
         };
         if rpy.is_some() {
@@ -509,7 +515,7 @@ impl<'s> Reader<'s> {
 
     fn limit(
         &mut self,
-        node: Node,
+        node: &Element,
         owner: &str,
         moving: Moving,
         is_mimic: bool,
@@ -522,12 +528,12 @@ impl<'s> Reader<'s> {
         self.unknown_attributes(node, "limit", &known);
         let mut limit = no_limit();
         let scalar = |reader: &mut Self, name: &str| {
-            let attr = attribute(node, name)?;
-            reader.scalar(&attr, &format!("<limit {name}> of {owner}"))
+            let attr = node.attribute(name)?;
+            reader.scalar(attr, &format!("<limit {name}> of {owner}"))
         };
         let lower = scalar(self, "lower");
         let upper = scalar(self, "upper");
-        let present = |name| attribute(node, name).is_some();
+        let present = |name| node.attribute(name).is_some();
         if !v1_2 {
             // URDF before 1.2: absent position limits are 0.
             limit.lower = 0.0;
@@ -571,13 +577,15 @@ impl<'s> Reader<'s> {
         limit
     }
 
-    fn mimic(&mut self, node: Node, owner: &str) -> Option<urdf_rs::Mimic> {
+    fn mimic(&mut self, node: &Element, owner: &str) -> Option<urdf_rs::Mimic> {
         self.unknown_attributes(node, "mimic", &["joint", "multiplier", "offset"]);
-        let multiplier = attribute(node, "multiplier")
-            .and_then(|a| self.scalar(&a, &format!("<mimic multiplier> of {owner}")));
-        let offset = attribute(node, "offset")
-            .and_then(|a| self.scalar(&a, &format!("<mimic offset> of {owner}")));
-        match attribute(node, "joint") {
+        let multiplier = node
+            .attribute("multiplier")
+            .and_then(|a| self.scalar(a, &format!("<mimic multiplier> of {owner}")));
+        let offset = node
+            .attribute("offset")
+            .and_then(|a| self.scalar(a, &format!("<mimic offset> of {owner}")));
+        match node.attribute("joint") {
             Some(joint) if !joint.value().is_empty() => Some(urdf_rs::Mimic {
                 joint: joint.value().to_string(),
                 multiplier,
@@ -684,11 +692,11 @@ impl<'s> Reader<'s> {
 
     /// Reports a second `<parent>`, `<child>`, `<origin>`, `<axis>`, `<limit>` or `<mimic>` of
     /// one joint: URDF allows one, and reading only the first would hide the others.
-    fn repeated_elements(&mut self, joint: Node, owner: &str) {
+    fn repeated_elements(&mut self, joint: &Element, owner: &str) {
         const ONCE: [&str; 6] = ["parent", "child", "origin", "axis", "limit", "mimic"];
         let mut first: [Option<Span>; 6] = [None; 6];
-        for child in elements(joint) {
-            let Some(i) = ONCE.iter().position(|&n| n == child.tag_name().name()) else {
+        for child in joint.elements() {
+            let Some(i) = ONCE.iter().position(|&n| n == child.name) else {
                 continue;
             };
             let span = self.tag_span(child);
@@ -711,8 +719,8 @@ impl<'s> Reader<'s> {
     }
 
     /// Warns about a child element that looks like a misspelling of one kinc reads.
-    fn unknown_element(&mut self, node: Node, parent: &str, read: &[&str]) {
-        let name = node.tag_name().name();
+    fn unknown_element(&mut self, node: &Element, parent: &str, read: &[&str]) {
+        let name = node.name;
         if let Some(suggestion) = suggestion(name, read) {
             let span = self.tag_span(node);
             self.warning(
@@ -725,14 +733,13 @@ impl<'s> Reader<'s> {
     }
 
     /// Warns about attributes that look like misspellings of the ones kinc reads.
-    fn unknown_attributes(&mut self, node: Node, element: &str, read: &[&str]) {
-        for attr in node.attributes() {
-            if attr.namespace().is_some() || read.contains(&attr.name()) {
+    fn unknown_attributes(&mut self, node: &Element, element: &str, read: &[&str]) {
+        for attr in &node.attributes {
+            if attr.namespaced || read.contains(&attr.name()) {
                 continue;
             }
             if let Some(suggestion) = suggestion(attr.name(), read) {
-                let range = attr.range_qname();
-                let span = self.source.span(range.start, range.end);
+                let span = self.source.span(attr.qualified.start, attr.qualified.end);
                 self.warning(
                     Code::UnknownKey,
                     format!(
@@ -795,29 +802,6 @@ fn suggestion<'a>(name: &str, known: &[&'a str]) -> Option<&'a str> {
     })
 }
 
-/// Whether a namespace URI is xacro's (`http://www.ros.org/wiki/xacro` and its variants).
-fn is_xacro(uri: &str) -> bool {
-    uri.contains("xacro")
-}
-
-/// The element children of `node` in its own namespace.
-fn elements<'a, 'i>(node: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
-    let namespace = node.tag_name().namespace();
-    node.children()
-        .filter(move |n| n.is_element() && n.tag_name().namespace() == namespace)
-}
-
-/// The first element child called `name`.
-fn first_element<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Node<'a, 'i>> {
-    elements(node).find(|n| n.tag_name().name() == name)
-}
-
-/// The attribute `name` (in no namespace).
-fn attribute<'a, 'i>(node: Node<'a, 'i>, name: &str) -> Option<Attribute<'a, 'i>> {
-    node.attributes()
-        .find(|a| a.namespace().is_none() && a.name() == name)
-}
-
 /// The whitespace-separated tokens of an attribute value, with their byte offsets.
 fn tokens(value: &str) -> Vec<(usize, &str)> {
     let mut out = Vec::new();
@@ -843,23 +827,6 @@ fn tokens(value: &str) -> Vec<(usize, &str)> {
 fn parse_version(text: &str) -> Option<(u32, u32)> {
     let (major, minor) = text.trim().split_once('.')?;
     Some((major.parse().ok()?, minor.parse().ok()?))
-}
-
-/// One past the `>` that ends the start tag beginning at `start` (quotes respected), or `end`.
-fn start_tag_end(text: &str, start: usize, end: usize) -> usize {
-    let Some(bytes) = text.as_bytes().get(start..end.min(text.len())) else {
-        return end;
-    };
-    let mut quote = None;
-    for (i, &b) in bytes.iter().enumerate() {
-        match (quote, b) {
-            (None, b'"' | b'\'') => quote = Some(b),
-            (Some(q), _) if q == b => quote = None,
-            (None, b'>') => return start + i + 1,
-            _ => {}
-        }
-    }
-    end
 }
 
 /// The qualified name of the element whose `<` is at `start` (`xacro:macro`, `robot`).

@@ -87,7 +87,7 @@ fn syntax_errors_are_located() {
         3,
         1,
     );
-    assert!(d.message.contains("expected 'link' tag"), "{d}");
+    assert!(d.message.contains("</robot> closes <link>"), "{d}");
     // A truncated file points at its last character.
     let d = error_at(
         "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name",
@@ -104,6 +104,128 @@ fn syntax_errors_are_located() {
         18,
     );
     assert!(!d.message.contains(" at "), "{d}");
+}
+
+#[test]
+fn malformed_documents_are_located_with_advice() {
+    // (text, line, column, words of the message, words of the hint)
+    let cases = [
+        (
+            "<robot name=\"r\"/>\n<robot name=\"s\"/>\n",
+            2,
+            1,
+            "second root",
+            "one <robot>",
+        ),
+        (
+            "hello\n<robot name=\"r\"/>\n",
+            1,
+            1,
+            "text outside",
+            "comment",
+        ),
+        (
+            "<robot name=\"r\"/>\ntrailing words\n",
+            2,
+            1,
+            "text outside",
+            "comment",
+        ),
+        (
+            "<robot name=\"r\">\n  <p:link name=\"a\"/>\n</robot>\n",
+            2,
+            3,
+            "`p` is not declared",
+            "xmlns:p",
+        ),
+        (
+            "<robot name=\"r\" name=\"s\"/>\n",
+            1,
+            17,
+            "`name` appears twice",
+            "remove one",
+        ),
+        (
+            "<robot name=\"a<b\"/>\n",
+            1,
+            15,
+            "`<` in an attribute",
+            "&lt;",
+        ),
+        (
+            "<robot name=\"r\">\n<!-- a -- b -->\n</robot>\n",
+            2,
+            8,
+            "`--`",
+            "`--`",
+        ),
+        (
+            "<robot name=\"r\">\n  <link name=\"&nope;\"/>\n</robot>\n",
+            2,
+            15,
+            "`&nope;` is not declared",
+            "&amp;",
+        ),
+        // A reference on the second line of a value written with CRLF line ends.
+        (
+            "<robot name=\"r\">\r\n  <link name=\"a\r\n&nope;\"/>\r\n</robot>\r\n",
+            3,
+            1,
+            "`&nope;`",
+            "&amp;",
+        ),
+        (
+            "<robot name=\"r\">\n  &nope;\n</robot>\n",
+            2,
+            3,
+            "`&nope;` is not declared",
+            "&amp;",
+        ),
+        (
+            "<!DOCTYPE robot [<!ENTITY a \"&b;\"><!ENTITY b \"&a;\">]>\n<robot name=\"&a;\"/>\n",
+            1,
+            47,
+            "refers to itself",
+            "write the text out",
+        ),
+        (
+            "<!DOCTYPE robot [<!ENTITY l \"<link name='a'/>\">]>\n<robot name=\"r\">&l;</robot>\n",
+            2,
+            17,
+            "holds elements",
+            "xacro",
+        ),
+    ];
+    for (text, line, column, message, hint) in cases {
+        let d = error_at(text, Code::Syntax, line, column);
+        assert!(d.message.contains(message), "{text:?}: {d}");
+        assert!(
+            d.hint.as_deref().unwrap_or("").contains(hint),
+            "{text:?}: {d}"
+        );
+    }
+}
+
+#[test]
+fn entities_and_references_expand_in_values() {
+    let text = "<!DOCTYPE robot [\n  <!ENTITY up \"0 0 1\">\n  <!ENTITY arm \"a&#x72;m\">\n  <!ENTITY tip \"&arm;_tip\">\n]>\n<robot name=\"&arm;\">\n<link name=\"a\"/>\n<link name=\"&tip;\"/>\n<joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"&tip;\"/><axis xyz=\"&up;\"/></joint>\n</robot>\n";
+    let (robot, warnings) = parsed(text);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(robot.name, "arm");
+    assert_eq!(robot.links[1].name, "arm_tip");
+    assert_eq!(robot.joints[0].axis, Vector3::z());
+    // Predefined entities and character references, and white space read as spaces.
+    let (robot, _) = parsed("<robot name=\"a&amp;b&#10;c\td\"><link name=\"x\"/></robot>");
+    assert_eq!(robot.name, "a&b\nc d");
+}
+
+#[test]
+fn elements_in_another_namespace_are_not_read() {
+    let text = "<robot name=\"r\" xmlns:g=\"http://example.com/gazebo\">\n<link name=\"a\"/>\n<g:link name=\"b\"/>\n<link name=\"c\" g:colour=\"red\"/>\n</robot>";
+    let (robot, warnings) = parsed(text);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let names: Vec<&str> = robot.links.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names, ["a", "c"]);
 }
 
 #[test]
