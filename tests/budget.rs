@@ -112,6 +112,18 @@ fn big_and_hostile_files_stay_within_budget() {
         model.principal_chains().count()
     });
     assert_eq!(chains, 400_000);
+    // Choosing the main chain looks at every leaf, one chain at a time (it held all 400k
+    // chains, 540 MB, and `kinc info` of this file peaked at 1.5 GB).
+    let main = within(
+        "the main chain of 400k leaves",
+        Duration::from_secs(5),
+        || model.main_chain_choice(),
+    );
+    assert!(matches!(
+        main,
+        Err(kinc::chain::ChainError::Ambiguous { ref leaves }) if leaves.len() == 400_000
+    ));
+    drop(main);
     drop(model);
 
     // A 1 MB file whose 600 kB entity is referenced 1500 times is rejected before expansion.
@@ -143,7 +155,7 @@ fn big_and_hostile_files_stay_within_budget() {
 
     if let Some(peak) = peak_memory() {
         eprintln!("peak memory: {} MB", peak >> 20);
-        // Measured 430 MB, nearly all of it the 400k-sibling file (its 44 MB text, the robot
+        // Measured 456 MB, nearly all of it the 400k-sibling file (its 44 MB text, the robot
         // read from it and the validated model); 965 MB with a whole-document XML tree.
         assert!(peak < 500 << 20, "peak memory {} MB", peak >> 20);
     }

@@ -32,18 +32,9 @@ fn main() {
     let mut constants = String::new();
     for (file, output) in files.iter().zip(&generated) {
         let stem = module_name(file);
-        // Clippy takes minutes over the generated IK of the calibrated test robots (cargo
-        // check and the compiler take a second; see docs/KNOWN-ISSUES.md), so clippy skips
-        // them; `cargo test` compiles and runs them.
-        let test_robot = file.starts_with(manifest.join("../tests/robots"));
-        let gate = if test_robot {
-            "#[cfg(not(clippy))]\n"
-        } else {
-            ""
-        };
         let _ = writeln!(
             index,
-            "{gate}#[allow(missing_docs)]\npub mod {stem} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{}.rs\"));\n}}\n",
+            "#[allow(missing_docs)]\npub mod {stem} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{}.rs\"));\n}}\n",
             file.file_stem()
                 .and_then(|s| s.to_str())
                 .unwrap_or_default()
@@ -56,12 +47,12 @@ fn main() {
         for generated_type in &output.types {
             let _ = writeln!(
                 visits,
-                "    {gate}visitor.visit::<{stem}::{}, {}>({relative:?});",
+                "    visitor.visit::<{stem}::{}, {}>({relative:?});",
                 generated_type.name, generated_type.dof
             );
             let _ = writeln!(
                 constants,
-                "    {gate}{},",
+                "    {},",
                 constants_entry(&relative, &stem, &generated_type.name, generated_type.dof)
             );
         }

@@ -26,16 +26,19 @@ pub fn run(a: &Args) -> Result<(), Failure> {
 }
 
 /// A robot's structure, and how each of its principal chains is solved.
-#[derive(Debug, Serialize)]
-struct InfoReport {
+///
+/// The joints and chains are described one at a time as they are printed: a robot of many
+/// links need not hold a description of each beside the model.
+#[derive(Serialize)]
+struct InfoReport<'m> {
     cameras: Vec<CameraInfo>,
-    chains: Vec<ChainInfo>,
+    chains: Chains<'m>,
     default_chain: Option<Ends>,
     dof: usize,
     frames: Vec<FrameInfo>,
-    joints: Vec<JointInfo>,
-    leaves: Vec<String>,
-    links: Vec<String>,
+    joints: Joints<'m>,
+    leaves: Vec<&'m str>,
+    links: Vec<&'m str>,
     /// The chain the chain commands use without `--chain`, and why.
     main_chain: Option<MainChain>,
     name: String,
@@ -58,7 +61,7 @@ impl Pose {
     }
 }
 
-#[derive(Debug, Serialize)]
+#[derive(Serialize)]
 struct JointInfo {
     axis: Option<[f64; 3]>,
     child: String,
@@ -141,37 +144,59 @@ struct CameraInfo {
     width: f64,
 }
 
-impl InfoReport {
-    fn of(model: &Model) -> InfoReport {
-        let robot = model.robot();
-        let joints = robot
-            .joints
-            .iter()
-            .map(|j| JointInfo {
-                axis: j.kind.is_moving().then(|| j.axis.into()),
-                child: j.child.clone(),
-                limits: LimitsInfo {
-                    effort: j.limits.effort,
-                    lower: j.limits.lower,
-                    upper: j.limits.upper,
-                    velocity: j.limits.velocity,
-                },
-                mimic: j.mimic.as_ref().map(|m| MimicInfo {
-                    joint: m.joint.clone(),
-                    multiplier: m.multiplier,
-                    offset: m.offset,
-                }),
-                name: j.name.clone(),
-                origin: Pose::of(&j.origin),
-                parent: j.parent.clone(),
-                kind: j.kind.as_str(),
-            })
-            .collect();
-        let chains = model
+/// The robot's joints, described as they are read.
+struct Joints<'m>(&'m Model);
+
+impl<'m> Joints<'m> {
+    fn iter(&self) -> impl Iterator<Item = JointInfo> + 'm {
+        self.0.robot().joints.iter().map(|j| JointInfo {
+            axis: j.kind.is_moving().then(|| j.axis.into()),
+            child: j.child.clone(),
+            limits: LimitsInfo {
+                effort: j.limits.effort,
+                lower: j.limits.lower,
+                upper: j.limits.upper,
+                velocity: j.limits.velocity,
+            },
+            mimic: j.mimic.as_ref().map(|m| MimicInfo {
+                joint: m.joint.clone(),
+                multiplier: m.multiplier,
+                offset: m.offset,
+            }),
+            name: j.name.clone(),
+            origin: Pose::of(&j.origin),
+            parent: j.parent.clone(),
+            kind: j.kind.as_str(),
+        })
+    }
+}
+
+impl Serialize for Joints<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
+    }
+}
+
+/// The principal chains, each analysed as it is read.
+struct Chains<'m>(&'m Model);
+
+impl<'m> Chains<'m> {
+    fn iter(&self) -> impl Iterator<Item = ChainInfo> + 'm {
+        self.0
             .principal_chains()
-            .map(CompiledChain::new)
-            .map(|compiled| ChainInfo::of(&compiled))
-            .collect();
+            .map(|chain| ChainInfo::of(&CompiledChain::new(chain)))
+    }
+}
+
+impl Serialize for Chains<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
+    }
+}
+
+impl<'m> InfoReport<'m> {
+    fn of(model: &'m Model) -> InfoReport<'m> {
+        let robot = model.robot();
         InfoReport {
             cameras: robot
                 .cameras
@@ -185,7 +210,7 @@ impl InfoReport {
                     width: c.width,
                 })
                 .collect(),
-            chains,
+            chains: Chains(model),
             default_chain: robot.default_chain.as_ref().map(|c| Ends {
                 base: c.base.clone(),
                 tip: c.tip.clone(),
@@ -200,9 +225,9 @@ impl InfoReport {
                     origin: Pose::of(&f.origin),
                 })
                 .collect(),
-            joints,
-            leaves: model.leaves().iter().map(|l| l.name.clone()).collect(),
-            links: robot.links.iter().map(|l| l.name.clone()).collect(),
+            joints: Joints(model),
+            leaves: model.leaves().iter().map(|l| l.name.as_str()).collect(),
+            links: robot.links.iter().map(|l| l.name.as_str()).collect(),
             main_chain: model.main_chain_choice().ok().map(|(c, why)| MainChain {
                 base: c.base,
                 tip: c.tip,
@@ -249,7 +274,7 @@ fn limit(x: Option<f64>) -> String {
     x.map_or_else(|| "-".to_string(), text)
 }
 
-impl fmt::Display for InfoReport {
+impl fmt::Display for InfoReport<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "robot  {}", self.name)?;
         writeln!(f, "root   {}", self.root)?;
@@ -260,7 +285,7 @@ impl fmt::Display for InfoReport {
             None => writeln!(f, "main   none: several chains tie, name one with --chain")?,
         }
         writeln!(f, "\njoints")?;
-        for j in &self.joints {
+        for j in self.joints.iter() {
             let mut line = format!(
                 "  {:<24} {:<10} {} -> {}",
                 j.name, j.kind, j.parent, j.child
@@ -284,7 +309,7 @@ impl fmt::Display for InfoReport {
             writeln!(f, "{line}")?;
         }
         writeln!(f, "\nchains")?;
-        for c in &self.chains {
+        for c in self.chains.iter() {
             writeln!(
                 f,
                 "  {}:{}  {} DOF  ({})",

@@ -184,12 +184,84 @@ impl Failure {
 /// Writes command output to standard output, control and bidi characters from robot files
 /// shown escaped ([`kinc::escape::lines`]) so that they cannot drive the terminal.
 fn emit(args: std::fmt::Arguments<'_>, newline: bool) -> Result<(), Failure> {
-    let text = args.to_string();
-    let mut text = kinc::escape::lines(&text).into_owned();
-    if newline {
-        text.push('\n');
+    use std::io::Write;
+    let mut out = Escaped::stdout();
+    let written = out.write_fmt(args).and_then(|()| match newline {
+        true => out.write_all(b"\n"),
+        false => Ok(()),
+    });
+    written.and_then(|()| out.finish()).map_err(output_failure)
+}
+
+/// Writes `report` to standard output as pretty JSON, escaped as [`emit`] escapes text.
+fn emit_json(report: &impl serde::Serialize) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut out = Escaped::stdout();
+    let written = serde_json::to_writer_pretty(&mut out, report)
+        .map_err(std::io::Error::from)
+        .and_then(|()| out.write_all(b"\n"));
+    written.and_then(|()| out.finish()).map_err(output_failure)
+}
+
+/// What a failure to write the output means: a closed pipe (`kinc … | head`) ends the
+/// command quietly.
+fn output_failure(e: std::io::Error) -> Failure {
+    match e.kind() {
+        std::io::ErrorKind::BrokenPipe => Failure::Closed,
+        _ => Failure::Io(format!("cannot write the output: {e}")),
     }
-    emit_document(&text)
+}
+
+/// Standard output, buffered, with every unsafe character of what is written escaped
+/// ([`kinc::escape::lines`]): a large report goes out as it is formatted, never held whole.
+struct Escaped {
+    out: std::io::BufWriter<std::io::StdoutLock<'static>>,
+    /// The first bytes of a character cut between two writes.
+    pending: Vec<u8>,
+}
+
+impl Escaped {
+    fn stdout() -> Escaped {
+        Escaped {
+            out: std::io::BufWriter::new(std::io::stdout().lock()),
+            pending: Vec::new(),
+        }
+    }
+
+    /// Writes what is left and flushes.
+    fn finish(mut self) -> std::io::Result<()> {
+        use std::io::Write;
+        let rest = std::mem::take(&mut self.pending);
+        let text = String::from_utf8_lossy(&rest);
+        self.out.write_all(kinc::escape::lines(&text).as_bytes())?;
+        self.out.flush()
+    }
+}
+
+impl std::io::Write for Escaped {
+    fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+        if self.pending.is_empty()
+            && let Ok(text) = std::str::from_utf8(bytes)
+        {
+            self.out.write_all(kinc::escape::lines(text).as_bytes())?;
+            return Ok(bytes.len());
+        }
+        self.pending.extend_from_slice(bytes);
+        let complete = match std::str::from_utf8(&self.pending) {
+            Ok(_) => self.pending.len(),
+            // A character cut between two writes waits for the rest of its bytes.
+            Err(e) if e.error_len().is_none() => e.valid_up_to(),
+            Err(_) => self.pending.len(),
+        };
+        let text = String::from_utf8_lossy(&self.pending[..complete]);
+        self.out.write_all(kinc::escape::lines(&text).as_bytes())?;
+        self.pending.drain(..complete);
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
+    }
 }
 
 /// Writes a document (generated code, an expanded URDF) to standard output as it is.

@@ -28,13 +28,9 @@ pub struct FormatArg {
 /// Prints a report as text or as pretty-printed JSON.
 pub fn print<R: Serialize + fmt::Display>(report: &R, format: OutputFormat) -> Result<(), Failure> {
     match format {
-        OutputFormat::Json => say!(
-            "{}",
-            serde_json::to_string_pretty(report).unwrap_or_default()
-        ),
-        OutputFormat::Text => say_raw!("{report}"),
+        OutputFormat::Json => crate::emit_json(report),
+        OutputFormat::Text => crate::emit(format_args!("{report}"), false),
     }
-    Ok(())
 }
 
 /// A number for JSON: `null` when it is not finite, `0` for `-0`.

@@ -263,17 +263,24 @@ impl Model {
                 .chain(&self.root().name, &leaf.name)
                 .map(|c| (c, MainChainReason::OnlyLeaf));
         }
-        let chains: Vec<Chain> = leaves
+        // One chain at a time: the longest so far, and the tips of those that tie with it.
+        let mut longest: Option<Chain> = None;
+        let mut tied: Vec<String> = Vec::new();
+        for chain in leaves
             .iter()
             .filter_map(|leaf| self.chain(&self.root().name, &leaf.name).ok())
-            .collect();
-        let most = chains.iter().map(Chain::dof).max().unwrap_or(0);
-        let mut longest: Vec<Chain> = chains.into_iter().filter(|c| c.dof() == most).collect();
-        match longest.len() {
-            1 => Ok((longest.remove(0), MainChainReason::MostJoints)),
-            _ => Err(ChainError::Ambiguous {
-                leaves: longest.iter().map(|c| c.tip.clone()).collect(),
-            }),
+        {
+            let most = longest.as_ref().map(Chain::dof);
+            if most.is_none_or(|most| chain.dof() > most) {
+                tied = vec![chain.tip.clone()];
+                longest = Some(chain);
+            } else if most == Some(chain.dof()) {
+                tied.push(chain.tip.clone());
+            }
+        }
+        match longest {
+            Some(chain) if tied.len() == 1 => Ok((chain, MainChainReason::MostJoints)),
+            _ => Err(ChainError::Ambiguous { leaves: tied }),
         }
     }
 
