@@ -39,7 +39,6 @@ const KNOWN_UNFLAGGED: usize = 9;
 /// representative of q6 reaches) and 1 on the Puma 560. The UR5e lost 20 of its 300 at
 /// q5 = 0 before uncertain angles tried representatives and stalled candidates were walked
 /// along their valley.
-#[cfg(not(clippy))]
 const KNOWN_CALIBRATED_LOST: usize = 3;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
@@ -491,13 +490,11 @@ fn ur_wrists_at_q5_zero_lose_no_pose() {
 }
 
 /// Joint 5 values at and near the wrist singularity that calibrated arms are tried at.
-#[cfg(not(clippy))]
 const CALIBRATED_WRISTS: [f64; 9] = [0.0, 1e-12, -1e-9, 1e-7, -1e-6, 1e-5, -1e-4, 1e-3, -1e-2];
 
 /// Checks `K` over [`CALIBRATED_WRISTS`], 300 poses each: at most [`KNOWN_CALIBRATED_LOST`]
 /// poses without a solution, and the source comes back first whenever it is the seed (276 of
 /// 300 calibrated UR5e seeds at q5 = 0 did not before the seed was refined onto the solutions).
-#[cfg(not(clippy))]
 fn check_calibrated_wrists<K: InverseKinematics<6>>(seed: u64) {
     let (mut lost, mut missed) = (0, 0);
     for (i, q5) in CALIBRATED_WRISTS.into_iter().enumerate() {
@@ -517,7 +514,6 @@ fn check_calibrated_wrists<K: InverseKinematics<6>>(seed: u64) {
 /// representatives and stalled candidates are walked along the valley (`refine_in_valley`):
 /// of the 2700 poses at and near q5 = 0, KNOWN_CALIBRATED_LOST still get no solution from the
 /// plain `ik` (20 of the 300 at q5 = 0 did before).
-#[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_ur_wrists_at_and_near_q5_zero() {
     check_calibrated_wrists::<kinc_tests::robots::ur5e_calibrated::Ur5eCalibrated>(8);
@@ -525,7 +521,6 @@ fn calibrated_ur_wrists_at_and_near_q5_zero() {
 
 /// The same class of pose on another calibrated arm: a Puma 560 (spherical wrist), with its
 /// wrist at and near alignment on the calibrated geometry.
-#[cfg(not(clippy))] // the test robots are not compiled under clippy (see tests/build.rs)
 #[test]
 fn calibrated_puma_wrists_at_and_near_q5_zero() {
     check_calibrated_wrists::<kinc_tests::robots::puma560_calibrated::Puma560Calibrated>(9);

@@ -8,6 +8,12 @@
 //! written out component by component with constants folded exactly ([`fold`]), and the
 //! subproblems are called with their folded terms (`Sp1Terms`, `Sp4Terms`): a rotation about
 //! a coordinate axis is a plane rotation, and the zero entries of constant axes cost nothing.
+//!
+//! The terms go in as one struct literal rather than as positional arguments, for clippy:
+//! its type-certainty analysis (`clippy_utils::ty::type_certainty`) walks the argument
+//! expressions of a call, and over the positional calls of a calibrated robot's IK (few
+//! constants fold away) it took more than a minute, six for the calibrated UR5e, where the
+//! same code with a struct literal, whose type is certain from its path, takes one second.
 
 use super::fold::{self, Sym, SymV};
 use super::literal::{denoise, float};
