@@ -3,10 +3,10 @@
 //!
 //! Loops and the "billion laughs" nesting are not the only danger: one large entity
 //! referenced many times is one too (a 1 MB file whose 600 kB entity is referenced 1500 times
-//! expands to nearly 1 GB). [`check`] reads the `<!ENTITY name "value">` declarations, bounds
+//! expands to nearly 1 GB). `check` reads the `<!ENTITY name "value">` declarations, bounds
 //! the text each one expands to (nested references included), and adds that up over every
 //! reference in the file, in one pass over the text. Once the total is known to be small,
-//! [`expansions`] expands each declaration for the XML reader.
+//! `expansions` expands each declaration for the XML reader.
 
 use super::xml::{XmlError, XmlErrorKind};
 use crate::diag::{Code, Diagnostic, SourceFile};
