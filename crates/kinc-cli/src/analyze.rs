@@ -5,7 +5,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, AxisReport, FormatArg, Num, nums, plural, shown, shown_list};
+use crate::output::{self, AxisReport, FormatArg, Name, Num, nums, plural, shown, shown_list};
 use kinc::eval;
 use kinc::geom;
 use kinc_analysis::conditioning::{Conditioning, TaskSpace, encoder_tick};
@@ -44,7 +44,7 @@ pub struct Args {
 /// The conditioning of a chain at one configuration.
 #[derive(Debug, Serialize)]
 struct AnalyzeReport {
-    chain: String,
+    chain: Name,
     condition_number: Num,
     #[serde(skip_serializing_if = "Option::is_none")]
     determinant: Option<Num>,
@@ -62,7 +62,7 @@ struct AnalyzeReport {
     q: Vec<Num>,
     rank: usize,
     redundant: bool,
-    robot: String,
+    robot: Name,
     rows: Vec<&'static str>,
     singular: bool,
     singular_values: Vec<Num>,
@@ -70,13 +70,13 @@ struct AnalyzeReport {
     task: String,
     #[serde(skip_serializing_if = "Option::is_none")]
     torques: Option<Torques>,
-    variables: Vec<String>,
+    variables: Vec<Name>,
     #[serde(skip_serializing_if = "Option::is_none")]
     velocity: Option<Velocity>,
     velocity_ellipsoid: Vec<AxisReport>,
     /// The chain's base frame, which the frames are in.
     #[serde(skip)]
-    base: String,
+    base: Name,
 }
 
 /// Joint torques `τ = Jᵀf` for an endpoint force.
@@ -122,7 +122,7 @@ struct Encoder {
 /// A link or frame's pose in the chain's base frame.
 #[derive(Debug, Serialize)]
 struct FrameReport {
-    name: String,
+    name: Name,
     rpy: Vec<Num>,
     xyz: Vec<Num>,
 }
@@ -163,19 +163,19 @@ pub fn run(request: &Args) -> Result<(), Failure> {
     };
     let null = redundancy::null_space(&c.jacobian);
     let mut frames = vec![FrameReport {
-        name: chain.base.clone(),
+        name: Name(chain.base.clone()),
         rpy: nums([0.0; 3]),
         xyz: nums([0.0; 3]),
     }];
     for (segment, frame) in chain.segments.iter().zip(eval::link_frames(&chain, &q)) {
         frames.push(FrameReport {
-            name: segment.link.clone(),
+            name: Name(segment.link.clone()),
             rpy: nums(geom::to_rpy(&frame.rotation)),
             xyz: nums(frame.translation.iter().copied()),
         });
     }
     let report = AnalyzeReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         condition_number: Num(c.condition_number()),
         determinant: c.determinant().map(Num),
         eigenvalues: nums(c.eigenvalues.iter().copied()),
@@ -203,17 +203,22 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         q: nums(q),
         rank: c.rank,
         redundant: c.is_redundant(),
-        robot: model.name().to_string(),
+        robot: Name(model.name().to_string()),
         rows: task.row_names(),
         singular: c.is_singular(),
         singular_values: nums(c.singular_values.iter().copied()),
         singularity_distance: Num(c.singularity_distance()),
         task: task.name(),
         torques,
-        variables: chain.variables.iter().map(|v| v.name.clone()).collect(),
+        variables: chain
+            .variables
+            .iter()
+            .map(|v| v.name.clone())
+            .map(Name)
+            .collect(),
         velocity,
         velocity_ellipsoid: AxisReport::all(&c.velocity_ellipsoid()),
-        base: chain.base.clone(),
+        base: Name(chain.base.clone()),
     };
     output::print(&report, request.format.format)
 }
@@ -354,7 +359,11 @@ impl fmt::Display for AnalyzeReport {
                 ("right pseudoinverse", "J# = Jᵀ(JJᵀ)⁻¹")
             };
             writeln!(f, "\n{title} {formula} (a row per variable)")?;
-            let width = names.iter().map(|n| n.chars().count()).max().unwrap_or(0);
+            let width = names
+                .iter()
+                .map(|n| n.to_string().chars().count())
+                .max()
+                .unwrap_or(0);
             let header: String = rows.iter().map(|n| format!("{n:>11.11}")).collect();
             writeln!(f, "  {:<width$}{header}", "")?;
             for (name, row) in names.iter().zip(&p.matrix) {

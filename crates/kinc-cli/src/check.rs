@@ -7,7 +7,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainsArgs};
-use crate::output::{self, FormatArg};
+use crate::output::{self, FormatArg, Name};
 use crate::progress::Progress;
 use kinc::compile::CompiledChain;
 use kinc::sample::{SplitMix64, random_configuration};
@@ -45,7 +45,7 @@ struct CheckReport(Vec<ChainCheck>);
 /// What was measured on one chain.
 #[derive(Debug, Serialize)]
 struct ChainCheck {
-    chain: String,
+    chain: Name,
     dof: usize,
     fk_error: f64,
     ik_class: String,
@@ -133,7 +133,7 @@ fn check(
     let solver = compiled.solver();
     let closed_form = analysis.plan.is_some();
     let mut report = ChainCheck {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         dof: chain.dof(),
         fk_error: 0.0,
         ik_class: analysis.class_id(),

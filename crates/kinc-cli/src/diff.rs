@@ -4,7 +4,7 @@
 //! configurations (the questions a reviewer of a calibration update or a new vendor file asks).
 
 use crate::Failure;
-use crate::output::{self, FormatArg, Num, nums, text, text_nums};
+use crate::output::{self, FormatArg, Name, Num, nums, text, text_nums};
 use kinc::chain::Chain;
 use kinc::compile::CompiledChain;
 use kinc::geom::Frame;
@@ -44,8 +44,8 @@ struct DiffReport {
     chain: ChainDiff,
     /// Joints whose origin, axis, type or limits differ.
     changed: Vec<JointChange>,
-    joints_added: Vec<String>,
-    joints_removed: Vec<String>,
+    joints_added: Vec<Name>,
+    joints_removed: Vec<Name>,
 }
 
 /// One joint present in both files, as it changed.
@@ -54,7 +54,7 @@ struct JointChange {
     /// The angle between the old and new axis (rad), when it changed.
     #[serde(skip_serializing_if = "Option::is_none")]
     axis_angle: Option<f64>,
-    joint: String,
+    joint: Name,
     /// Old and new type, when it changed.
     #[serde(skip_serializing_if = "Option::is_none")]
     kind: Option<[&'static str; 2]>,
@@ -74,8 +74,8 @@ struct JointChange {
 struct ChainDiff {
     ik_class_new: String,
     ik_class_old: String,
-    label_new: String,
-    label_old: String,
+    label_new: Name,
+    label_old: Name,
     /// The tip poses compared, when both chains have the same joints in the same order.
     tip: Option<TipDiff>,
 }
@@ -120,11 +120,13 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             .iter()
             .filter(|n| !old_names.contains(n))
             .cloned()
+            .map(Name)
             .collect(),
         joints_removed: old_names
             .iter()
             .filter(|n| !new_names.contains(n))
             .cloned()
+            .map(Name)
             .collect(),
     };
     output::print(&report, a.format.format)
@@ -149,7 +151,7 @@ fn joint_change(a: &Joint, b: &Joint) -> Option<JointChange> {
         !same_limit(a.limits.lower, b.limits.lower) || !same_limit(a.limits.upper, b.limits.upper);
     let change = JointChange {
         axis_angle: (axis > SAME).then_some(axis),
-        joint: a.name.clone(),
+        joint: Name(a.name.clone()),
         kind: (a.kind != b.kind).then_some([a.kind.as_str(), b.kind.as_str()]),
         limits: limits_changed.then(|| [limits(a), limits(b)]),
         origin_rotation: (turned > SAME).then_some(turned),
@@ -197,8 +199,8 @@ fn chain_diff(old: &Chain, new: &Chain, samples: usize) -> ChainDiff {
     ChainDiff {
         ik_class_new: class(new),
         ik_class_old: class(old),
-        label_new: new.label(),
-        label_old: old.label(),
+        label_new: Name(new.label()),
+        label_old: Name(old.label()),
         tip,
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, AxisReport, FormatArg, Num, nums, shown, shown_list};
+use crate::output::{self, AxisReport, FormatArg, Name, Num, nums, shown, shown_list};
 use kinc_analysis::conditioning::{Conditioning, TaskSpace};
 use kinc_analysis::plot::{self, EllipsoidPicture};
 use kinc_analysis::workspace::{self, Plane};
@@ -36,14 +36,14 @@ pub struct Args {
 /// The ellipsoids of a chain at several configurations.
 #[derive(Debug, Serialize)]
 struct EllipsoidsReport {
-    chain: String,
+    chain: Name,
     configurations: Vec<Configuration>,
     plane: &'static str,
-    robot: String,
+    robot: Name,
     rows: Vec<&'static str>,
     svg: Option<String>,
     task: String,
-    variables: Vec<String>,
+    variables: Vec<Name>,
 }
 
 /// The ellipsoids at one configuration.
@@ -121,14 +121,19 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         args::write_output(path, &picture, &request.chain.file)?;
     }
     let report = EllipsoidsReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         configurations,
         plane: plane.as_str(),
-        robot: model.name().to_string(),
+        robot: Name(model.name().to_string()),
         rows: task.row_names(),
         svg: request.svg.as_ref().map(|p| p.display().to_string()),
         task: task.name(),
-        variables: chain.variables.iter().map(|v| v.name.clone()).collect(),
+        variables: chain
+            .variables
+            .iter()
+            .map(|v| v.name.clone())
+            .map(Name)
+            .collect(),
     };
     output::print(&report, request.format.format)
 }

@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, FormatArg, Num, nums, text_nums};
+use crate::output::{self, FormatArg, Name, Num, nums, text_nums};
 use kinc::geom;
 use serde::Serialize;
 use std::fmt;
@@ -22,7 +22,7 @@ pub struct Args {
 /// The tip pose at a configuration.
 #[derive(Debug, Serialize)]
 struct FkReport {
-    chain: String,
+    chain: Name,
     #[serde(skip)]
     dof: usize,
     pose: Vec<Vec<Num>>,
@@ -39,7 +39,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let q = args::configuration(&chain, &a.q)?;
     let pose = kinc::eval::fk(&chain, &q);
     let report = FkReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         dof: chain.dof(),
         pose: pose.to_matrix().iter().map(|row| nums(*row)).collect(),
         position: nums(pose.translation.iter().copied()),

@@ -4,7 +4,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, FormatArg, Num, nums, text, text_nums};
+use crate::output::{self, FormatArg, Name, Num, nums, text, text_nums};
 use crate::pose_task::{self, Components};
 use crate::poses;
 use kinc::chain::Chain;
@@ -98,7 +98,7 @@ pub struct RequestArgs {
 /// Every IK solution of a pose.
 #[derive(Debug, Serialize)]
 struct IkReport {
-    chain: String,
+    chain: Name,
     class: String,
     #[serde(skip)]
     dof: usize,
@@ -106,7 +106,7 @@ struct IkReport {
     /// The free joint's values (7-DOF arms) at which the pose has solutions under the limits.
     #[serde(skip_serializing_if = "Option::is_none")]
     free_intervals: Option<Vec<[Num; 2]>>,
-    joints: Vec<String>,
+    joints: Vec<Name>,
     method: &'static str,
     solutions: Vec<SolutionReport>,
     /// Whether more solutions than could be reported were found.
@@ -123,7 +123,7 @@ struct IkReport {
 /// The joint the caller gave (7-DOF arms).
 #[derive(Debug, Serialize)]
 struct Free {
-    joint: String,
+    joint: Name,
     value: Option<f64>,
 }
 
@@ -191,11 +191,11 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let task_rows = &analysis.task.rows[..analysis.task.count];
     let full = request.to_full();
     let report = IkReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         class: analysis.class_id(),
         dof: chain.dof(),
         free: analysis.free.map(|f| Free {
-            joint: names[f].clone(),
+            joint: Name(names[f].clone()),
             value: match &request {
                 Request::Plain { free } => *free,
                 Request::Full(full) => match full.free {
@@ -217,7 +217,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             ),
             _ => None,
         },
-        joints: names,
+        joints: names.iter().map(Name::from).collect(),
         method: analysis.method(),
         truncated: found.truncated,
         nearest: found.nearest,
@@ -505,12 +505,12 @@ impl fmt::Display for IkReport {
             "chain   {} ({} DOF): {}",
             self.chain,
             self.dof,
-            self.joints.join(", ")
+            output::joined(&self.joints, ", ")
         )?;
         writeln!(f, "ik      {} ({})", self.class, self.method)?;
         writeln!(f, "task    {}", self.task.summary())?;
         for warning in &self.warnings {
-            writeln!(f, "warning: {warning}")?;
+            writeln!(f, "warning: {}", kinc::escape::line(warning))?;
         }
         if let Some(Free {
             joint,

@@ -2,7 +2,7 @@
 
 use crate::Failure;
 use crate::args::RobotArg;
-use crate::output::{self, FormatArg, text, text_list};
+use crate::output::{self, FormatArg, Name, joined, names, text, text_list};
 use kinc::compile::CompiledChain;
 use kinc::geom::{self, Frame};
 use kinc::ik::plan::Step;
@@ -37,12 +37,12 @@ struct InfoReport<'m> {
     dof: usize,
     frames: Vec<FrameInfo>,
     joints: Joints<'m>,
-    leaves: Vec<&'m str>,
-    links: Vec<&'m str>,
+    leaves: Vec<Name>,
+    links: Vec<Name>,
     /// The chain the chain commands use without `--chain`, and why.
     main_chain: Option<MainChain>,
-    name: String,
-    root: String,
+    name: Name,
+    root: Name,
 }
 
 /// A transform as URDF writes it.
@@ -64,12 +64,12 @@ impl Pose {
 #[derive(Serialize)]
 struct JointInfo {
     axis: Option<[f64; 3]>,
-    child: String,
+    child: Name,
     limits: LimitsInfo,
     mimic: Option<MimicInfo>,
-    name: String,
+    name: Name,
     origin: Pose,
-    parent: String,
+    parent: Name,
     #[serde(rename = "type")]
     kind: &'static str,
 }
@@ -84,19 +84,19 @@ struct LimitsInfo {
 
 #[derive(Debug, Serialize)]
 struct MimicInfo {
-    joint: String,
+    joint: Name,
     multiplier: f64,
     offset: f64,
 }
 
 #[derive(Debug, Serialize)]
 struct ChainInfo {
-    base: String,
+    base: Name,
     dof: usize,
     ik: IkInfo,
-    joints: Vec<String>,
-    tip: String,
-    variables: Vec<String>,
+    joints: Vec<Name>,
+    tip: Name,
+    variables: Vec<Name>,
 }
 
 /// What the IK analysis decided for a chain.
@@ -104,7 +104,7 @@ struct ChainInfo {
 struct IkInfo {
     class: String,
     deviation: f64,
-    free_joint: Option<String>,
+    free_joint: Option<Name>,
     max_solutions: Option<usize>,
     method: &'static str,
     reason: Option<String>,
@@ -116,21 +116,21 @@ struct IkInfo {
 
 #[derive(Debug, Serialize)]
 struct Ends {
-    base: String,
-    tip: String,
+    base: Name,
+    tip: Name,
 }
 
 #[derive(Debug, Serialize)]
 struct MainChain {
-    base: String,
-    tip: String,
+    base: Name,
+    tip: Name,
     why: &'static str,
 }
 
 #[derive(Debug, Serialize)]
 struct FrameInfo {
-    link: String,
-    name: String,
+    link: Name,
+    name: Name,
     origin: Pose,
 }
 
@@ -138,8 +138,8 @@ struct FrameInfo {
 struct CameraInfo {
     focal_length: f64,
     height: f64,
-    link: String,
-    name: String,
+    link: Name,
+    name: Name,
     origin: Pose,
     width: f64,
 }
@@ -151,7 +151,7 @@ impl<'m> Joints<'m> {
     fn iter(&self) -> impl Iterator<Item = JointInfo> + 'm {
         self.0.robot().joints.iter().map(|j| JointInfo {
             axis: j.kind.is_moving().then(|| j.axis.into()),
-            child: j.child.clone(),
+            child: Name::from(&j.child),
             limits: LimitsInfo {
                 effort: j.limits.effort,
                 lower: j.limits.lower,
@@ -159,13 +159,13 @@ impl<'m> Joints<'m> {
                 velocity: j.limits.velocity,
             },
             mimic: j.mimic.as_ref().map(|m| MimicInfo {
-                joint: m.joint.clone(),
+                joint: Name::from(&m.joint),
                 multiplier: m.multiplier,
                 offset: m.offset,
             }),
-            name: j.name.clone(),
+            name: Name::from(&j.name),
             origin: Pose::of(&j.origin),
-            parent: j.parent.clone(),
+            parent: Name::from(&j.parent),
             kind: j.kind.as_str(),
         })
     }
@@ -204,37 +204,37 @@ impl<'m> InfoReport<'m> {
                 .map(|c| CameraInfo {
                     focal_length: c.focal_length,
                     height: c.height,
-                    link: c.link.clone(),
-                    name: c.name.clone(),
+                    link: Name::from(&c.link),
+                    name: Name::from(&c.name),
                     origin: Pose::of(&c.origin),
                     width: c.width,
                 })
                 .collect(),
             chains: Chains(model),
             default_chain: robot.default_chain.as_ref().map(|c| Ends {
-                base: c.base.clone(),
-                tip: c.tip.clone(),
+                base: Name::from(&c.base),
+                tip: Name::from(&c.tip),
             }),
             dof: model.dof(),
             frames: robot
                 .frames
                 .iter()
                 .map(|f| FrameInfo {
-                    link: f.link.clone(),
-                    name: f.name.clone(),
+                    link: Name::from(&f.link),
+                    name: Name::from(&f.name),
                     origin: Pose::of(&f.origin),
                 })
                 .collect(),
             joints: Joints(model),
-            leaves: model.leaves().iter().map(|l| l.name.as_str()).collect(),
-            links: robot.links.iter().map(|l| l.name.as_str()).collect(),
+            leaves: model.leaves().iter().map(|l| Name::from(&l.name)).collect(),
+            links: robot.links.iter().map(|l| Name::from(&l.name)).collect(),
             main_chain: model.main_chain_choice().ok().map(|(c, why)| MainChain {
-                base: c.base,
-                tip: c.tip,
+                base: Name(c.base),
+                tip: Name(c.tip),
                 why: why.describe(),
             }),
-            name: model.name().to_string(),
-            root: model.root().name.clone(),
+            name: Name::from(model.name()),
+            root: Name::from(&model.root().name),
         }
     }
 }
@@ -243,12 +243,12 @@ impl ChainInfo {
     fn of(compiled: &CompiledChain) -> ChainInfo {
         let (c, ik) = (&compiled.chain, &compiled.analysis);
         ChainInfo {
-            base: c.base.clone(),
+            base: Name::from(&c.base),
             dof: c.dof(),
             ik: IkInfo {
                 class: ik.class_id(),
                 deviation: ik.deviation,
-                free_joint: ik.free.map(|f| c.variables[f].name.clone()),
+                free_joint: ik.free.map(|f| Name::from(&c.variables[f].name)),
                 max_solutions: ik.plan.as_ref().map(|p| p.max_solutions()),
                 method: ik.method(),
                 reason: ik.reason.clone(),
@@ -262,9 +262,9 @@ impl ChainInfo {
                 }),
                 task: crate::pose_task::Components::of(&ik.task.rows[..ik.task.count]),
             },
-            joints: c.motions().map(|m| m.joint.clone()).collect(),
-            tip: c.tip.clone(),
-            variables: c.variables.iter().map(|v| v.name.clone()).collect(),
+            joints: names(c.motions().map(|m| &m.joint)),
+            tip: Name::from(&c.tip),
+            variables: names(c.variables.iter().map(|v| &v.name)),
         }
     }
 }
@@ -279,7 +279,7 @@ impl fmt::Display for InfoReport<'_> {
         writeln!(f, "robot  {}", self.name)?;
         writeln!(f, "root   {}", self.root)?;
         writeln!(f, "dof    {}", self.dof)?;
-        writeln!(f, "leaves {}", self.leaves.join(", "))?;
+        writeln!(f, "leaves {}", joined(&self.leaves, ", "))?;
         match &self.main_chain {
             Some(m) => writeln!(f, "main   {}:{} ({})", m.base, m.tip, m.why)?,
             None => writeln!(f, "main   none: several chains tie, name one with --chain")?,
@@ -316,7 +316,7 @@ impl fmt::Display for InfoReport<'_> {
                 c.base,
                 c.tip,
                 c.dof,
-                c.variables.join(", ")
+                joined(&c.variables, ", ")
             )?;
             let ik = &c.ik;
             let solutions = ik
@@ -332,8 +332,9 @@ impl fmt::Display for InfoReport<'_> {
             if let Some(free) = &ik.free_joint {
                 writeln!(f, "      free joint: {free} (given by the caller)")?;
             }
+            // Messages that name joints: each on its line, escaped as the names are.
             for relation in &ik.relations {
-                writeln!(f, "      {relation}")?;
+                writeln!(f, "      {}", kinc::escape::line(relation))?;
             }
             if ik.method == "closed-form" {
                 if ik.deviation == 0.0 {
@@ -349,7 +350,7 @@ impl fmt::Display for InfoReport<'_> {
                 writeln!(f, "      steps: {}", steps.join(", "))?;
             }
             if let Some(reason) = &ik.reason {
-                writeln!(f, "      why numeric: {reason}")?;
+                writeln!(f, "      why numeric: {}", kinc::escape::line(reason))?;
             }
         }
         if !self.frames.is_empty() {

@@ -33,6 +33,49 @@ pub fn print<R: Serialize + fmt::Display>(report: &R, format: OutputFormat) -> R
     }
 }
 
+/// A name from a robot file (a robot, link, joint, frame or camera, or a `base:tip` chain), as
+/// reports hold it: in JSON exactly as written, in text on one line with every control and
+/// bidi character escaped ([`kinc::escape::line`]), so that a name cannot start a line of its
+/// own or restyle the terminal. Width and alignment (`{:<24}`) apply to the escaped text.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(transparent)]
+pub struct Name(pub String);
+
+impl fmt::Display for Name {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(&kinc::escape::line(&self.0))
+    }
+}
+
+impl From<&str> for Name {
+    fn from(name: &str) -> Name {
+        Name(name.to_string())
+    }
+}
+
+impl From<&String> for Name {
+    fn from(name: &String) -> Name {
+        Name(name.clone())
+    }
+}
+
+impl From<String> for Name {
+    fn from(name: String) -> Name {
+        Name(name)
+    }
+}
+
+/// Names for a report.
+pub fn names<'a>(names: impl IntoIterator<Item = &'a String>) -> Vec<Name> {
+    names.into_iter().map(Name::from).collect()
+}
+
+/// Names as text, joined by `separator`.
+pub fn joined(names: &[Name], separator: &str) -> String {
+    let shown: Vec<String> = names.iter().map(Name::to_string).collect();
+    shown.join(separator)
+}
+
 /// A number for JSON: `null` when it is not finite, `0` for `-0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Num(pub f64);

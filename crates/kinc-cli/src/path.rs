@@ -6,7 +6,7 @@
 use crate::Failure;
 use crate::args::ChainArgs;
 use crate::ik::{FullRequest, Request, RequestArgs, with_dof};
-use crate::output::{self, FormatArg, Num, nums, text_nums};
+use crate::output::{self, FormatArg, Name, Num, nums, text_nums};
 use crate::poses;
 use kinc_runtime::ik::{PathEvent, PathOptions};
 use nalgebra::Isometry3;
@@ -40,9 +40,9 @@ pub struct Args {
 /// The joint path through a pose file.
 #[derive(Debug, Serialize)]
 struct PathReport {
-    chain: String,
+    chain: Name,
     events: Vec<EventReport>,
-    joints: Vec<String>,
+    joints: Vec<Name>,
     path: Vec<Step>,
     /// How many poses had a solution.
     solved: usize,
@@ -74,7 +74,7 @@ struct EventReport {
     sigma_min: Option<f64>,
     /// The joint at its limit (limits).
     #[serde(skip_serializing_if = "Option::is_none")]
-    joint: Option<String>,
+    joint: Option<Name>,
 }
 
 /// Follows one branch through the poses and prints the path and its events.
@@ -114,7 +114,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         }
     }
     let report = PathReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         events: events
             .iter()
             .map(|e| EventReport::of(e, &poses, &names))
@@ -130,7 +130,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             })
             .collect(),
         solved: reached.iter().filter(|r| **r).count(),
-        joints: names,
+        joints: names.iter().map(Name::from).collect(),
     };
     output::print(&report, a.format.format)
 }
@@ -174,14 +174,19 @@ impl EventReport {
             line: poses.get(pose).map_or(0, |(line, _)| *line),
             jump,
             sigma_min,
-            joint,
+            joint: joint.map(Name),
         }
     }
 }
 
 impl fmt::Display for PathReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "chain   {}: {}", self.chain, self.joints.join(", "))?;
+        writeln!(
+            f,
+            "chain   {}: {}",
+            self.chain,
+            crate::output::joined(&self.joints, ", ")
+        )?;
         writeln!(f, "solved  {} of {} poses", self.solved, self.path.len())?;
         for event in &self.events {
             let what = match (event.kind, event.jump, event.sigma_min, &event.joint) {

@@ -4,7 +4,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, FormatArg, Num, nums, shown, shown_list};
+use crate::output::{self, FormatArg, Name, Num, nums, shown, shown_list};
 use kinc_analysis::conditioning::TaskSpace;
 use kinc_analysis::plot::{self, SelfMotionPicture};
 use kinc_analysis::redundancy::{self, SelfMotionEnd, SelfMotionOptions};
@@ -49,21 +49,21 @@ pub struct Args {
 /// A path on the self-motion manifold.
 #[derive(Debug, Serialize)]
 struct SelfMotionReport {
-    chain: String,
+    chain: Name,
     /// The largest task error along the path, evaluated by forward kinematics.
     drift: Num,
     /// Why tracing stopped: `closed`, `joint limit`, `singular` or `steps`.
     end: &'static str,
     /// The joint at whose limit the path stopped.
     #[serde(skip_serializing_if = "Option::is_none")]
-    limit_joint: Option<String>,
+    limit_joint: Option<Name>,
     /// Every configuration along the path.
     path: Vec<Vec<Num>>,
     /// The configurations the picture draws.
     poses: Vec<Vec<Num>>,
     /// Each variable's lowest and highest value along the path.
     ranges: Vec<[Num; 2]>,
-    robot: String,
+    robot: Name,
     rows: Vec<&'static str>,
     steps: usize,
     svg: Option<String>,
@@ -71,7 +71,7 @@ struct SelfMotionReport {
     /// rows, its rotation vector).
     target: Vec<Num>,
     task: String,
-    variables: Vec<String>,
+    variables: Vec<Name>,
 }
 
 /// Traces, prints and draws the self-motion.
@@ -128,10 +128,10 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         rotation.z,
     ];
     let report = SelfMotionReport {
-        chain: chain.label(),
+        chain: Name(chain.label()),
         drift: Num(path.drift(&chain, task)),
         end,
-        limit_joint,
+        limit_joint: limit_joint.map(Name),
         path: path
             .configurations
             .iter()
@@ -142,13 +142,18 @@ pub fn run(request: &Args) -> Result<(), Failure> {
             .map(nums)
             .collect(),
         ranges,
-        robot: model.name().to_string(),
+        robot: Name(model.name().to_string()),
         rows: task.row_names(),
         steps: path.configurations.len() - 1,
         svg: request.svg.as_ref().map(|p| p.display().to_string()),
         target: task.rows().iter().map(|&r| Num(full[r])).collect(),
         task: task.name(),
-        variables: chain.variables.iter().map(|v| v.name.clone()).collect(),
+        variables: chain
+            .variables
+            .iter()
+            .map(|v| v.name.clone())
+            .map(Name)
+            .collect(),
     };
     output::print(&report, request.format.format)
 }

@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use crate::args::{self, RobotArg};
-use crate::output::{self, AxisReport, FormatArg, Num, nums, text};
+use crate::output::{self, AxisReport, FormatArg, Name, Num, nums, text};
 use kinc::model::Model;
 use kinc_analysis::vision::{self, CameraView, Pixel};
 use nalgebra::Vector3;
@@ -121,9 +121,9 @@ pub fn project(request: &ProjectArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::Usage(e.to_string()))?;
     let sees = camera.sees(pixel);
     let report = ProjectReport {
-        camera: request.camera.clone(),
+        camera: Name(request.camera.clone()),
         camera_coordinates: nums(local.iter().copied()),
-        frame,
+        frame: Name(frame),
         in_image: sees,
         point: nums([x, y, z]),
         u: Num(pixel.u),
@@ -135,9 +135,9 @@ pub fn project(request: &ProjectArgs) -> Result<(), Failure> {
 /// A point projected into a camera.
 #[derive(Debug, Serialize)]
 struct ProjectReport {
-    camera: String,
+    camera: Name,
     camera_coordinates: Vec<Num>,
-    frame: String,
+    frame: Name,
     in_image: bool,
     point: Vec<Num>,
     u: Num,
@@ -215,7 +215,7 @@ pub fn triangulate(request: &TriangulateArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::Usage(e.to_string()))?;
     let report = TriangulateReport {
         cameras: [a.to_string(), b.to_string()],
-        frame,
+        frame: Name(frame),
         gap: Num(found.gap),
         k: Num(e.k),
         localizability: AxisReport::all(&e.axes),
@@ -233,7 +233,7 @@ pub fn triangulate(request: &TriangulateArgs) -> Result<(), Failure> {
 #[derive(Debug, Serialize)]
 struct TriangulateReport {
     cameras: [String; 2],
-    frame: String,
+    frame: Name,
     gap: Num,
     k: Num,
     localizability: Vec<AxisReport>,

@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use crate::args::{self, ChainArgs};
-use crate::output::{self, FormatArg, Num, nums, plural, text};
+use crate::output::{self, FormatArg, Name, Num, nums, plural, text};
 use crate::progress::Progress;
 use kinc::chain::Chain;
 use kinc_analysis::plot::{self, WorkspacePicture};
@@ -46,7 +46,7 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct WorkspaceReport {
     cell: Num,
-    chain: String,
+    chain: Name,
     dexterous: Option<Dexterous>,
     #[serde(skip)]
     dof: usize,
@@ -56,7 +56,7 @@ struct WorkspaceReport {
     ranges: Option<Ranges>,
     reach: Num,
     reachable_area: Num,
-    robot: String,
+    robot: Name,
     samples: usize,
     seed: u64,
     svg: Option<String>,
@@ -219,7 +219,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
     }
     let report = WorkspaceReport {
         cell: Num(grid.cell),
-        chain: chain.label(),
+        chain: Name(chain.label()),
         dexterous: dexterous.as_ref().map(|d| Dexterous {
             area: Num(d.area()),
             cell: Num(d.cell),
@@ -235,7 +235,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         }),
         reach: Num(ws.reach()),
         reachable_area: Num(grid.area()),
-        robot: model.name().to_string(),
+        robot: Name(model.name().to_string()),
         samples: ws.points.len(),
         seed: request.seed,
         svg: request.svg.as_ref().map(|p| p.display().to_string()),

@@ -60,6 +60,36 @@ fn reports_and_diagnostics_escape_names() {
 }
 
 #[test]
+fn names_with_line_breaks_stay_on_their_line() {
+    // The robot's name, links and joints hold `\n` and `\r\n` followed by text that would
+    // read as a line of its own (`pub fn injected`, `cargo:`, `#[cfg`).
+    for args in [
+        &["info", HOSTILE][..],
+        &["fk", HOSTILE, "--q", "0.1,0.2"],
+        &["ik", HOSTILE, "--pose", "0.9,0,0,0,0,0,1"],
+        &["analyze", HOSTILE, "--q", "0.1,0.2"],
+        &["check", HOSTILE, "--samples", "5"],
+        &["workspace", HOSTILE, "--samples", "50"],
+    ] {
+        let (code, stdout, stderr) = kinc(args);
+        assert_eq!(code, Some(0), "{args:?}: {stdout}{stderr}");
+        for line in stdout.lines() {
+            let start = line.trim_start();
+            assert!(
+                !(start.starts_with("pub fn")
+                    || start.starts_with("cargo:")
+                    || start.starts_with("#[cfg")),
+                "{args:?}: a name broke its line:\n{stdout}"
+            );
+        }
+        assert!(
+            stdout.contains("\\n"),
+            "{args:?}: no escaped line break in\n{stdout}"
+        );
+    }
+}
+
+#[test]
 fn errors_about_hostile_names_are_escaped() {
     let dir = std::env::temp_dir().join(format!("kinc-hostile-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
