@@ -78,6 +78,10 @@ pub(super) fn xml_error(source: &SourceFile, error: &XmlError) -> Diagnostic {
             format!("the entity `&{name};` holds elements, which kinc does not expand"),
             "write the elements out, or generate them with xacro macros".to_string(),
         ),
+        K::TooDeep => (
+            format!("elements nested more than {} deep", super::xml::MAX_NESTING),
+            "robot files nest a few levels: is this the right file?".to_string(),
+        ),
         K::Other(message) => (
             message.clone(),
             "check the XML here: every element closed, every attribute value quoted, and every `<?...?>` and `<!--...-->` ended".to_string(),

@@ -220,6 +220,33 @@ fn entities_and_references_expand_in_values() {
 }
 
 #[test]
+fn deep_nesting_inside_a_link_is_streamed_past() {
+    // 1000 nested elements in a <visual>: checked and dropped as they pass, never held.
+    let depth = 1000;
+    let text = format!(
+        "<robot name=\"r\"><link name=\"a\"><visual>{}{}</visual></link></robot>",
+        "<g>".repeat(depth),
+        "</g>".repeat(depth)
+    );
+    let (robot, warnings) = parsed(&text);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(robot.links[0].name, "a");
+    // An error deep inside is still found and located.
+    let text = text.replacen("<g>", "<g x='&nope;'>", 1000);
+    let d = error_at(&text, Code::Syntax, 1, 46);
+    assert!(d.message.contains("&nope;"), "{d}");
+    // Deeper than any robot file: an error at the element too deep (quick-xml would overflow
+    // its nesting count at 65536).
+    let text = format!(
+        "<robot name=\"r\"><link name=\"a\">{}",
+        "<g>".repeat(100_000)
+    );
+    // The 1023rd <g> would be the 1025th level, under <robot>, <link> and 1022 others.
+    let d = error_at(&text, Code::Syntax, 1, 16 + 15 + 3 * 1022 + 1);
+    assert!(d.message.contains("nested more than 1024 deep"), "{d}");
+}
+
+#[test]
 fn elements_in_another_namespace_are_not_read() {
     let text = "<robot name=\"r\" xmlns:g=\"http://example.com/gazebo\">\n<link name=\"a\"/>\n<g:link name=\"b\"/>\n<link name=\"c\" g:colour=\"red\"/>\n</robot>";
     let (robot, warnings) = parsed(text);

@@ -25,8 +25,6 @@ pub(super) struct Element<'t> {
     pub(super) name: &'t str,
     /// The namespace URI the element is in, if any.
     pub(super) namespace: Option<String>,
-    /// From the `<` of the start tag to one past the `>` that ends the element.
-    pub(super) range: Range<usize>,
     /// From the `<` to one past the `>` of the start tag.
     pub(super) tag: Range<usize>,
     /// The attributes, namespace declarations (`xmlns`, `xmlns:p`) left out.
@@ -138,6 +136,8 @@ pub(super) enum XmlErrorKind {
     EntityLoop(String),
     /// A reference to an entity whose text holds markup, which kinc does not expand.
     MarkupEntity(String),
+    /// Elements nested more than [`MAX_NESTING`] deep.
+    TooDeep,
     /// Anything else the tokenizer reports, in its words.
     Other(String),
 }
@@ -148,8 +148,18 @@ impl XmlError {
     }
 }
 
+/// How deep below the root elements are kept: the root's children (`<link>`, `<joint>`) and
+/// theirs (`<origin>`, `<axis>`, ...), all a URDF reader reads. Deeper elements (the
+/// geometry of a `<visual>`) are checked as they stream past and not kept, so that deep
+/// nesting costs no memory.
+const KEPT_DEPTH: usize = 2;
+
+/// How deeply elements may nest. Robot files nest a few levels; `quick-xml` counts nesting in
+/// 16 bits (and overflows past 65535), so the reader stops well before.
+pub(super) const MAX_NESTING: usize = 1024;
+
 /// Reads `text` as one XML document, calling `visit` with the root element and then with each
-/// element directly under it, complete, as soon as it ends. `entities` maps each declared
+/// element directly under it, complete (down to [`KEPT_DEPTH`]), as soon as it ends. `entities` maps each declared
 /// entity to the text it stands for (see [`super::entities::expansions`]).
 pub(super) fn read<'t>(
     text: &'t str,
@@ -167,8 +177,9 @@ pub(super) fn read<'t>(
     let mut document = Document::default();
     let mut root_open = false;
     let mut root_seen = false;
-    // The open elements below the root.
+    // The open elements below the root that are kept, and how many open below those.
     let mut open: Vec<Element<'t>> = Vec::new();
+    let mut open_below: usize = 0;
     loop {
         let event = reader.read_event().map_err(|e| {
             let at = usize::try_from(reader.error_position()).map_or(text.len(), |p| base + p);
@@ -179,6 +190,10 @@ pub(super) fn read<'t>(
                 let tag_start = offset_in(text, start).saturating_sub(1);
                 if root_seen && !root_open {
                     return Err(XmlError::new(XmlErrorKind::SecondRoot, tag_start));
+                }
+                // The root, the kept elements, those below them, and this one.
+                if 1 + open.len() + open_below >= MAX_NESTING {
+                    return Err(XmlError::new(XmlErrorKind::TooDeep, tag_start));
                 }
                 let tag = tag_start..position(&reader);
                 let element = element(&reader, start, tag, text, entities)?;
@@ -194,17 +209,17 @@ pub(super) fn read<'t>(
                     root_seen = true;
                     root_open = !empty;
                     visit(Visit::Root(element));
+                } else if open.len() >= KEPT_DEPTH || open_below > 0 {
+                    open_below += usize::from(!empty);
                 } else if empty {
                     deliver(element, &mut open, &mut visit);
                 } else {
                     open.push(element);
                 }
             }
+            Event::End(_) if open_below > 0 => open_below -= 1,
             Event::End(_) => match open.pop() {
-                Some(mut element) => {
-                    element.range.end = position(&reader);
-                    deliver(element, &mut open, &mut visit);
-                }
+                Some(element) => deliver(element, &mut open, &mut visit),
                 // quick-xml checks that end tags match, so this closes the root.
                 None => root_open = false,
             },
@@ -320,7 +335,6 @@ fn element<'t>(
     Ok(Element {
         name: text_of(text, local.as_ref()),
         namespace,
-        range: tag.clone(),
         tag,
         attributes,
         children: Vec::new(),
