@@ -210,12 +210,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         singularity_distance: Num(c.singularity_distance()),
         task: task.name(),
         torques,
-        variables: chain
-            .variables
-            .iter()
-            .map(|v| v.name.clone())
-            .map(Name)
-            .collect(),
+        variables: output::variable_names(&chain),
         velocity,
         velocity_ellipsoid: AxisReport::all(&c.velocity_ellipsoid()),
         base: Name(chain.base.clone()),

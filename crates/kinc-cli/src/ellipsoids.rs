@@ -128,12 +128,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         rows: task.row_names(),
         svg: request.svg.as_ref().map(|p| p.display().to_string()),
         task: task.name(),
-        variables: chain
-            .variables
-            .iter()
-            .map(|v| v.name.clone())
-            .map(Name)
-            .collect(),
+        variables: output::variable_names(&chain),
     };
     output::print(&report, request.format.format)
 }

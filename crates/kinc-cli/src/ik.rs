@@ -217,7 +217,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             ),
             _ => None,
         },
-        joints: names.iter().map(Name::from).collect(),
+        joints: output::names(&names),
         method: analysis.method(),
         truncated: found.truncated,
         nearest: found.nearest,

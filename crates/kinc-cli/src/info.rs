@@ -264,7 +264,7 @@ impl ChainInfo {
             },
             joints: names(c.motions().map(|m| &m.joint)),
             tip: Name::from(&c.tip),
-            variables: names(c.variables.iter().map(|v| &v.name)),
+            variables: output::variable_names(c),
         }
     }
 }

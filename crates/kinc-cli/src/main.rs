@@ -267,11 +267,10 @@ impl std::io::Write for Escaped {
 /// Writes a document (generated code, an expanded URDF) to standard output as it is.
 fn emit_document(text: &str) -> Result<(), Failure> {
     use std::io::Write;
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(Failure::Closed),
-        Err(e) => Err(Failure::Io(format!("cannot write the output: {e}"))),
-    }
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(output_failure)
 }
 
 /// Loads a robot file, printing its diagnostics to stderr; fails when it has errors.

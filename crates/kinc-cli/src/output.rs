@@ -70,6 +70,11 @@ pub fn names<'a>(names: impl IntoIterator<Item = &'a String>) -> Vec<Name> {
     names.into_iter().map(Name::from).collect()
 }
 
+/// The names of a chain's joint variables, in the order of `q`.
+pub fn variable_names(chain: &kinc::chain::Chain) -> Vec<Name> {
+    names(chain.variables.iter().map(|v| &v.name))
+}
+
 /// Names as text, joined by `separator`.
 pub fn joined(names: &[Name], separator: &str) -> String {
     let shown: Vec<String> = names.iter().map(Name::to_string).collect();

@@ -130,7 +130,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             })
             .collect(),
         solved: reached.iter().filter(|r| **r).count(),
-        joints: names.iter().map(Name::from).collect(),
+        joints: output::names(&names),
     };
     output::print(&report, a.format.format)
 }

@@ -148,12 +148,7 @@ pub fn run(request: &Args) -> Result<(), Failure> {
         svg: request.svg.as_ref().map(|p| p.display().to_string()),
         target: task.rows().iter().map(|&r| Num(full[r])).collect(),
         task: task.name(),
-        variables: chain
-            .variables
-            .iter()
-            .map(|v| v.name.clone())
-            .map(Name)
-            .collect(),
+        variables: output::variable_names(&chain),
     };
     output::print(&report, request.format.format)
 }

@@ -112,8 +112,8 @@ const VALLEY_FIT: usize = 8;
 /// target (a well-conditioned problem that follows the valley's curve), then moved by the
 /// Gauss–Newton step of what the others cannot fit (variable projection), until a plain
 /// refinement converges to [`POLISHED`]. Returns the task error reached when it did (`q` is
-/// then that solution), and `None` otherwise (`q` unchanged). The chain's held joint (a 7-DOF arm's caller-given joint) stays
-/// where it is.
+/// then that solution), and `None` otherwise (`q` unchanged). The chain's held joint (a 7-DOF
+/// arm's caller-given joint) stays where it is.
 pub fn refine_in_valley<const N: usize, F, J>(
     q: &mut [f64; N],
     target: &[[f64; 4]; 4],

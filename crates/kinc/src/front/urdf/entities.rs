@@ -22,8 +22,12 @@ const MAX_DEPTH: usize = 16;
 /// The longest entity name looked for after a `&`.
 const MAX_NAME: usize = 256;
 
+/// The internal entity declarations of a text, by name.
+pub(super) type Declarations<'t> = HashMap<&'t str, Declaration<'t>>;
+
 /// One `<!ENTITY name "value">` declaration.
-struct Declaration<'t> {
+#[derive(Debug)]
+pub(super) struct Declaration<'t> {
     value: &'t str,
     /// Byte offset of the value.
     value_start: usize,
@@ -32,14 +36,14 @@ struct Declaration<'t> {
     end: usize,
 }
 
-/// An error when the entity references of `source` expand to more than
-/// [`MAX_ENTITY_EXPANSION`] bytes, located at the declaration that contributes most.
+/// The entity declarations of `source`, or an error when its entity references expand to
+/// more than [`MAX_ENTITY_EXPANSION`] bytes, located at the declaration that contributes most.
 #[allow(clippy::result_large_err)] // one diagnostic per file read, returned once
-pub(super) fn check(source: &SourceFile) -> Result<(), Diagnostic> {
+pub(super) fn check(source: &SourceFile) -> Result<Declarations<'_>, Diagnostic> {
     let text = source.text.as_str();
     let declarations = declarations(text);
     if declarations.is_empty() {
-        return Ok(());
+        return Ok(declarations);
     }
     let mut sizes: HashMap<&str, usize> = HashMap::new();
     for name in declarations.keys() {
@@ -57,11 +61,11 @@ pub(super) fn check(source: &SourceFile) -> Result<(), Diagnostic> {
         }
     }
     if total <= MAX_ENTITY_EXPANSION {
-        return Ok(());
+        return Ok(declarations);
     }
     let Some((name, (bytes, count))) = by_entity.into_iter().max_by_key(|&(n, (b, _))| (b, n))
     else {
-        return Ok(());
+        return Ok(declarations);
     };
     let span = declarations
         .get(name)
@@ -78,7 +82,7 @@ pub(super) fn check(source: &SourceFile) -> Result<(), Diagnostic> {
 
 /// The internal entity declarations of `text` by name (parameter and external entities are
 /// left to the XML parser).
-fn declarations(text: &str) -> HashMap<&str, Declaration<'_>> {
+fn declarations(text: &str) -> Declarations<'_> {
     let mut out = HashMap::new();
     for (start, _) in text.match_indices("<!ENTITY") {
         let rest = &text[start + "<!ENTITY".len()..];
@@ -109,17 +113,28 @@ fn declarations(text: &str) -> HashMap<&str, Declaration<'_>> {
     out
 }
 
-/// The text each internal entity of `text` stands for, references inside it expanded (call
-/// [`check`] first: it bounds the total). An entity that refers to itself, or to an entity
-/// that is not declared, is an error at that reference.
-pub(super) fn expansions(text: &str) -> Result<HashMap<&str, String>, XmlError> {
-    let declarations = declarations(text);
+/// What an internal entity stands for.
+#[derive(Debug)]
+pub(super) struct Expansion {
+    /// Its text, references inside it expanded.
+    pub(super) text: String,
+    /// Whether it holds markup: a `<` written in its declaration or in one it refers to (an
+    /// `&lt;` is text, not markup).
+    pub(super) markup: bool,
+}
+
+/// What each of the `declarations` stands for (from [`check`], which bounds the total). An
+/// entity that refers to itself, or to an entity that is not declared, is an error at that
+/// reference.
+pub(super) fn expansions<'t>(
+    declarations: &Declarations<'t>,
+) -> Result<HashMap<&'t str, Expansion>, XmlError> {
     let mut expanded = HashMap::new();
     // In file order, so that the error reported for a loop is always the same one.
     let mut names: Vec<&str> = declarations.keys().copied().collect();
     names.sort_by_key(|name| declarations[name].start);
     for name in names {
-        expand(name, &declarations, &mut expanded, &mut Vec::new())?;
+        expand(name, declarations, &mut expanded, &mut Vec::new())?;
     }
     Ok(expanded)
 }
@@ -128,8 +143,8 @@ pub(super) fn expansions(text: &str) -> Result<HashMap<&str, String>, XmlError> 
 /// entities being expanded around it.
 fn expand<'t>(
     name: &'t str,
-    declarations: &HashMap<&'t str, Declaration<'t>>,
-    expanded: &mut HashMap<&'t str, String>,
+    declarations: &Declarations<'t>,
+    expanded: &mut HashMap<&'t str, Expansion>,
     active: &mut Vec<&'t str>,
 ) -> Result<(), XmlError> {
     let Some(declaration) = declarations.get(name) else {
@@ -142,6 +157,7 @@ fn expand<'t>(
         let at = declaration.value.find(&format!("&{inner};")).unwrap_or(0);
         declaration.value_start + at
     };
+    let mut markup = declaration.value.contains('<');
     active.push(name);
     for inner in references(declaration.value) {
         if active.contains(&inner) || active.len() > MAX_DEPTH {
@@ -152,41 +168,30 @@ fn expand<'t>(
             });
         }
         expand(inner, declarations, expanded, active)?;
+        markup |= expanded.get(inner).is_some_and(|e| e.markup);
     }
     active.pop();
     let resolve = |inner: &str| {
         quick_xml::escape::resolve_predefined_entity(inner)
-            .or_else(|| expanded.get(inner).map(String::as_str))
+            .or_else(|| expanded.get(inner).map(|e| e.text.as_str()))
     };
-    let value = quick_xml::escape::unescape_with(declaration.value, resolve)
+    let text = quick_xml::escape::unescape_with(declaration.value, resolve)
         .map(|v| v.into_owned())
         .map_err(|e| {
-            let (kind, at) = match e {
-                quick_xml::escape::EscapeError::UnrecognizedEntity(range, inner) => (
-                    XmlErrorKind::BadReference(inner),
-                    range.start.saturating_sub(1),
-                ),
-                quick_xml::escape::EscapeError::UnterminatedEntity(range) => {
-                    (XmlErrorKind::BadReference(String::new()), range.start)
-                }
-                quick_xml::escape::EscapeError::InvalidCharRef(_) => {
-                    let at = declaration.value.find("&#").unwrap_or(0);
-                    (XmlErrorKind::BadReference(String::new()), at)
-                }
-            };
+            let (kind, at) = super::xml::reference_error(e, declaration.value);
             XmlError {
                 kind,
                 at: declaration.value_start + at,
             }
         })?;
-    expanded.insert(name, value);
+    expanded.insert(name, Expansion { text, markup });
     Ok(())
 }
 
 /// An upper bound on the bytes entity `name` expands to, memoised in `sizes`.
 fn expanded_size<'t>(
     name: &'t str,
-    declarations: &HashMap<&'t str, Declaration<'t>>,
+    declarations: &Declarations<'t>,
     sizes: &mut HashMap<&'t str, usize>,
     depth: usize,
 ) -> usize {

@@ -7,10 +7,6 @@ use crate::diag::{Code, Diagnostic, SourceFile};
 pub(super) fn xml_error(source: &SourceFile, error: &XmlError) -> Diagnostic {
     use XmlErrorKind as K;
     let span = match &error.kind {
-        K::NoRoot => {
-            // Only a declaration, comments or a DTD: nothing to read.
-            return crate::front::empty::empty_file(source, "holds no XML element");
-        }
         // The text stops too early: point at its last character, where the file stops.
         K::EndOfText(_) => {
             let end = source.text.trim_end().len();
@@ -19,7 +15,8 @@ pub(super) fn xml_error(source: &SourceFile, error: &XmlError) -> Diagnostic {
         _ => source.span(error.at, error.at.saturating_add(1)),
     };
     let (message, hint) = match &error.kind {
-        K::NoRoot => unreachable!("returned above"),
+        // Only a declaration, comments or a DTD: nothing to read.
+        K::NoRoot => return crate::front::empty::empty_file(source, "holds no XML element"),
         K::EndOfText(what) => (
             what.clone(),
             "the file ends early: is it truncated? Every element must be closed, ending with </robot>".to_string(),

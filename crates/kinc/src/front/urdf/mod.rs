@@ -115,12 +115,14 @@ const XACRO_HINT: &str = "name it .urdf.xacro and kinc expands it (with --packag
 /// assert_eq!(errors[0].hint.as_deref(), Some("use one of: revolute, continuous, prismatic, fixed, planar, floating"));
 /// ```
 pub fn parse(source: &SourceFile) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
-    entities::check(source).map_err(|d| vec![d])?;
+    let declarations = entities::check(source).map_err(|d| vec![d])?;
     let malformed = |e: xml::XmlError| vec![errors::xml_error(source, &e)];
-    let expansions = entities::expansions(&source.text).map_err(malformed)?;
+    let expansions = entities::expansions(&declarations).map_err(malformed)?;
     let mut reader = read::Reader::new(source);
-    let document =
-        xml::read(&source.text, &expansions, |visit| reader.visit(visit)).map_err(malformed)?;
+    let document = xml::read(&source.text, &expansions, read::is_xacro, |visit| {
+        reader.visit(visit)
+    })
+    .map_err(malformed)?;
     reader.finish(document)
 }
 

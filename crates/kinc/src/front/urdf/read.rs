@@ -87,7 +87,7 @@ impl<'s> Reader<'s> {
         mut self,
         document: Document,
     ) -> Result<(Robot, Vec<Diagnostic>), Vec<Diagnostic>> {
-        if let Some(tag) = document.xacro {
+        if let Some(tag) = document.watched {
             let span = self.source.span(tag.start, tag.end);
             let name = qualified_name(&self.source.text, tag.start);
             let error = Diagnostic::error(
@@ -821,6 +821,11 @@ fn tokens(value: &str) -> Vec<(usize, &str)> {
         out.extend(value.get(s..).map(|t| (s, t)));
     }
     out
+}
+
+/// Whether a namespace URI is xacro's (`http://www.ros.org/wiki/xacro` and its variants).
+pub(super) fn is_xacro(uri: &str) -> bool {
+    uri.contains("xacro")
 }
 
 /// Parses `major.minor`.

@@ -217,6 +217,18 @@ fn entities_and_references_expand_in_values() {
     // Predefined entities and character references, and white space read as spaces.
     let (robot, _) = parsed("<robot name=\"a&amp;b&#10;c\td\"><link name=\"x\"/></robot>");
     assert_eq!(robot.name, "a&b\nc d");
+    // `&lt;` is a `<` as text, directly or through an entity; markup in an entity is not.
+    let (robot, _) = parsed(
+        "<!DOCTYPE robot [<!ENTITY lt2 \"&lt;\">]><robot name=\"a&lt;b&lt2;\"><link name=\"x\"/></robot>",
+    );
+    assert_eq!(robot.name, "a<b<");
+    let d = error_at(
+        "<!DOCTYPE robot [<!ENTITY m \"<b/>\">]>\n<robot name=\"&m;\"/>",
+        Code::Syntax,
+        2,
+        14,
+    );
+    assert!(d.message.contains("`<` in an attribute"), "{d}");
 }
 
 #[test]

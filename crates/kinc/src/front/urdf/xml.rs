@@ -9,8 +9,10 @@
 //! it, declared entities, no `<` in attribute values, attribute values normalised as XML says)
 //! and keeps the byte ranges that diagnostics point at.
 
+use super::entities::Expansion;
 use quick_xml::NsReader;
 use quick_xml::errors::{Error as QuickError, IllFormedError, SyntaxError};
+use quick_xml::escape::EscapeError;
 use quick_xml::events::attributes::AttrError;
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::name::ResolveResult;
@@ -97,8 +99,9 @@ pub(super) enum Visit<'t> {
 /// What the whole document showed, once read without errors.
 #[derive(Debug, Default)]
 pub(super) struct Document {
-    /// The start tag of the first element in a xacro namespace.
-    pub(super) xacro: Option<Range<usize>>,
+    /// The start tag of the first element, at any depth, in a namespace the caller watches
+    /// for (see [`read`]).
+    pub(super) watched: Option<Range<usize>>,
 }
 
 /// Why the text is not a well-formed XML document, and where.
@@ -159,11 +162,13 @@ const KEPT_DEPTH: usize = 2;
 pub(super) const MAX_NESTING: usize = 1024;
 
 /// Reads `text` as one XML document, calling `visit` with the root element and then with each
-/// element directly under it, complete (down to [`KEPT_DEPTH`]), as soon as it ends. `entities` maps each declared
-/// entity to the text it stands for (see [`super::entities::expansions`]).
+/// element directly under it, complete (down to [`KEPT_DEPTH`]), as soon as it ends. `entities`
+/// maps each declared entity to what it stands for (see [`super::entities::expansions`]);
+/// [`Document::watched`] is the first element whose namespace URI `watch` picks out.
 pub(super) fn read<'t>(
     text: &'t str,
-    entities: &HashMap<&str, String>,
+    entities: &HashMap<&str, Expansion>,
+    watch: impl Fn(&str) -> bool,
     mut visit: impl FnMut(Visit<'t>),
 ) -> Result<Document, XmlError> {
     // Positions are the reader's offsets in the text after a byte order mark.
@@ -171,9 +176,7 @@ pub(super) fn read<'t>(
     let base = text.len() - body.len();
     let mut reader = NsReader::from_str(body);
     reader.config_mut().check_comments = true;
-    let position = |reader: &NsReader<&[u8]>| {
-        usize::try_from(reader.buffer_position()).map_or(text.len(), |p| base + p)
-    };
+    let in_text = |offset: u64| usize::try_from(offset).map_or(text.len(), |p| base + p);
     let mut document = Document::default();
     let mut root_open = false;
     let mut root_seen = false;
@@ -181,10 +184,9 @@ pub(super) fn read<'t>(
     let mut open: Vec<Element<'t>> = Vec::new();
     let mut open_below: usize = 0;
     loop {
-        let event = reader.read_event().map_err(|e| {
-            let at = usize::try_from(reader.error_position()).map_or(text.len(), |p| base + p);
-            tokenizer_error(e, at, text)
-        })?;
+        let event = reader
+            .read_event()
+            .map_err(|e| tokenizer_error(e, in_text(reader.error_position()), text))?;
         match event {
             Event::Start(ref start) | Event::Empty(ref start) => {
                 let tag_start = offset_in(text, start).saturating_sub(1);
@@ -195,14 +197,10 @@ pub(super) fn read<'t>(
                 if 1 + open.len() + open_below >= MAX_NESTING {
                     return Err(XmlError::new(XmlErrorKind::TooDeep, tag_start));
                 }
-                let tag = tag_start..position(&reader);
+                let tag = tag_start..in_text(reader.buffer_position());
                 let element = element(&reader, start, tag, text, entities)?;
-                if element
-                    .namespace
-                    .as_deref()
-                    .is_some_and(|uri| uri.contains("xacro"))
-                {
-                    document.xacro.get_or_insert_with(|| element.tag.clone());
+                if element.namespace.as_deref().is_some_and(&watch) {
+                    document.watched.get_or_insert_with(|| element.tag.clone());
                 }
                 let empty = matches!(event, Event::Empty(_));
                 if !root_seen {
@@ -249,7 +247,7 @@ pub(super) fn read<'t>(
                     }
                 } else if quick_xml::escape::resolve_predefined_entity(&name).is_none() {
                     match entities.get(name.as_ref()) {
-                        Some(value) if value.contains('<') => {
+                        Some(entity) if entity.markup => {
                             return Err(XmlError::new(
                                 XmlErrorKind::MarkupEntity(name.into_owned()),
                                 at,
@@ -292,7 +290,7 @@ fn element<'t>(
     start: &BytesStart<'t>,
     tag: Range<usize>,
     text: &'t str,
-    entities: &HashMap<&str, String>,
+    entities: &HashMap<&str, Expansion>,
 ) -> Result<Element<'t>, XmlError> {
     let content = tag.start + 1;
     let (resolved, local) = reader.resolver().resolve_element(start.name());
@@ -346,7 +344,7 @@ fn element<'t>(
 fn attribute_value<'t>(
     text: &'t str,
     raw: Range<usize>,
-    entities: &HashMap<&str, String>,
+    entities: &HashMap<&str, Expansion>,
 ) -> Result<Cow<'t, str>, XmlError> {
     let written = text.get(raw.clone()).unwrap_or("");
     if let Some(i) = written.find('<') {
@@ -361,28 +359,20 @@ fn attribute_value<'t>(
     } else {
         Cow::Borrowed(written)
     };
+    // An entity whose text holds markup puts a `<` in the value (an `&lt;` does not).
+    let mut markup = false;
     let resolve = |name: &str| {
-        quick_xml::escape::resolve_predefined_entity(name)
-            .or_else(|| entities.get(name).map(String::as_str))
+        quick_xml::escape::resolve_predefined_entity(name).or_else(|| {
+            let entity = entities.get(name)?;
+            markup |= entity.markup;
+            Some(entity.text.as_str())
+        })
     };
     let unescaped = quick_xml::escape::unescape_with(&normalised, resolve).map_err(|e| {
-        let in_value = match &e {
-            quick_xml::escape::EscapeError::UnrecognizedEntity(range, _) => {
-                range.start.saturating_sub(1)
-            }
-            quick_xml::escape::EscapeError::UnterminatedEntity(range) => range.start,
-            quick_xml::escape::EscapeError::InvalidCharRef(_) => normalised.find('&').unwrap_or(0),
-        };
-        let name = match e {
-            quick_xml::escape::EscapeError::UnrecognizedEntity(_, name) => name,
-            _ => String::new(),
-        };
-        XmlError::new(
-            XmlErrorKind::BadReference(name),
-            raw.start + raw_offset(written, in_value),
-        )
+        let (kind, in_value) = reference_error(e, &normalised);
+        XmlError::new(kind, raw.start + raw_offset(written, in_value))
     })?;
-    if unescaped.contains('<') {
+    if markup {
         return Err(XmlError::new(XmlErrorKind::LessThanInValue, raw.start));
     }
     Ok(match unescaped {
@@ -390,6 +380,24 @@ fn attribute_value<'t>(
         Cow::Borrowed(_) if matches!(normalised, Cow::Borrowed(_)) => Cow::Borrowed(written),
         value => Cow::Owned(value.into_owned()),
     })
+}
+
+/// The error of a bad reference found while expanding `value` (an attribute value or an
+/// entity's text), and the byte offset in `value` of its `&`.
+pub(super) fn reference_error(error: EscapeError, value: &str) -> (XmlErrorKind, usize) {
+    match error {
+        EscapeError::UnrecognizedEntity(range, name) => (
+            XmlErrorKind::BadReference(name),
+            range.start.saturating_sub(1),
+        ),
+        EscapeError::UnterminatedEntity(range) => {
+            (XmlErrorKind::BadReference(String::new()), range.start)
+        }
+        EscapeError::InvalidCharRef(_) => (
+            XmlErrorKind::BadReference(String::new()),
+            value.find("&#").unwrap_or(0),
+        ),
+    }
 }
 
 /// The byte offset in `written` of byte `index` of its normalised form, in which each `\r\n`
