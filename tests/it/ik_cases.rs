@@ -339,56 +339,70 @@ fn closed_forms_miss_nothing_a_numeric_search_finds() {
         "tests/robots/position_intersecting_elbow.yaml",
         "tests/robots/position_prismatic_reach.yaml",
     ] {
-        let chain = chain_of(file);
-        let analysis = Analysis::of(&chain);
-        let solver = Solver::new(&chain, &analysis);
-        let mut random = rng(5);
-        let (mut found_by_search, mut sources_found) = (0, 0);
-        for _ in 0..COMPLETENESS_POSES {
-            let q = random_configuration(&chain, &mut random);
-            let target = kinc::eval::fk(&chain, &q);
-            let hold = analysis.free.map(|f| (f, q[f]));
-            let closed: Vec<Vec<f64>> = solver
-                .solve(&target, hold.map(|(_, v)| v))
-                .into_iter()
-                .map(|s| s.q)
-                .collect();
-            let task = &analysis.task;
-            let found = match chain.dof() {
-                3 => numeric_search::<3>(&chain, task, &target, hold),
-                4 => numeric_search::<4>(&chain, task, &target, hold),
-                5 => numeric_search::<5>(&chain, task, &target, hold),
-                6 => numeric_search::<6>(&chain, task, &target, hold),
-                _ => numeric_search::<7>(&chain, task, &target, hold),
-            };
-            sources_found += usize::from(
-                found
-                    .iter()
-                    .any(|numeric| chain.same_configuration(numeric, &q, 1e-6)),
-            );
-            for numeric in found {
-                found_by_search += 1;
-                assert!(
-                    closed
-                        .iter()
-                        .any(|c| chain.same_configuration(c, &numeric, 1e-6)),
-                    "{file}: the numeric search found {numeric:?}, which the closed form misses ({closed:?})"
-                );
-            }
-        }
-        report.push(format!(
-            "{file}: {found_by_search} solutions found by the search, {sources_found}/{COMPLETENESS_POSES} sources"
+        report.push(miss_nothing_a_numeric_search_finds(
+            file,
+            &chain_of(file),
+            COMPLETENESS_POSES,
         ));
-        // The check is empty unless the search finds solutions: at least one per pose, and
-        // the source of a quarter of the poses. A 96-start local search reaches a given one of
-        // up to 8 solutions (16 with the ±2π variants) only at some poses: measured 3 to 12
-        // sources of 12, and 12 to 73 solutions, over these chains.
-        assert!(
-            found_by_search >= COMPLETENESS_POSES && sources_found * 4 >= COMPLETENESS_POSES,
-            "{file}: the search found {found_by_search} solutions, the source of {sources_found} of {COMPLETENESS_POSES} poses"
-        );
     }
     println!("{}", report.join("\n"));
+}
+
+/// Checks that the solver of `chain` returns every solution a multi-start numeric search
+/// finds at `poses` random poses, and returns a line saying how many that was.
+pub(crate) fn miss_nothing_a_numeric_search_finds(
+    file: &str,
+    chain: &Chain,
+    poses: usize,
+) -> String {
+    let analysis = Analysis::of(&chain);
+    let solver = Solver::new(&chain, &analysis);
+    let mut random = rng(5);
+    let (mut found_by_search, mut sources_found) = (0, 0);
+    for _ in 0..poses {
+        let q = random_configuration(&chain, &mut random);
+        let target = kinc::eval::fk(&chain, &q);
+        let hold = analysis.free.map(|f| (f, q[f]));
+        let closed: Vec<Vec<f64>> = solver
+            .solve(&target, hold.map(|(_, v)| v))
+            .into_iter()
+            .map(|s| s.q)
+            .collect();
+        let task = &analysis.task;
+        let found = match chain.dof() {
+            3 => numeric_search::<3>(&chain, task, &target, hold),
+            4 => numeric_search::<4>(&chain, task, &target, hold),
+            5 => numeric_search::<5>(&chain, task, &target, hold),
+            6 => numeric_search::<6>(&chain, task, &target, hold),
+            _ => numeric_search::<7>(&chain, task, &target, hold),
+        };
+        sources_found += usize::from(
+            found
+                .iter()
+                .any(|numeric| chain.same_configuration(numeric, &q, 1e-6)),
+        );
+        for numeric in found {
+            found_by_search += 1;
+            assert!(
+                closed
+                    .iter()
+                    .any(|c| chain.same_configuration(c, &numeric, 1e-6)),
+                "{file}: the numeric search found {numeric:?}, which the closed form misses ({closed:?})"
+            );
+        }
+    }
+    let line = format!(
+        "{file}: {found_by_search} solutions found by the search, {sources_found}/{poses} sources"
+    );
+    // The check is empty unless the search finds solutions: at least one per pose, and
+    // the source of a quarter of the poses. A 96-start local search reaches a given one of
+    // up to 8 solutions (16 with the ±2π variants) only at some poses: measured 3 to 12
+    // sources of 12, and 12 to 73 solutions, over these chains.
+    assert!(
+        found_by_search >= poses && sources_found * 4 >= poses,
+        "{file}: the search found {found_by_search} solutions, the source of {sources_found} of {poses} poses"
+    );
+    line
 }
 
 /// The generated solution container holds every solution: at random poses of arms with up to

@@ -31,12 +31,13 @@ const ARMS: &[(&str, &str, &str, &str)] = &[
 
 /// Random configurations per arm (the interpreter refines on the evaluator, slow in debug).
 const ROUND_TRIPS: usize = 1_000;
-/// Required fraction of poses whose source configuration is among the solutions. The goal
-/// is 0.999; measured over 1000 configurations: CRX-10iA 0.999, xArm 6 URDF 0.999, xMate
-/// CR7 0.997, xArm 6 (robots/) 0.996 (up from 0.998, 0.995, 0.996 and 0.989 before the
-/// scan looked for root pairs near domain boundaries and for domain islands between grid
-/// points; the misses left are near the xArm's elbow singularity).
-const RECOVERY: f64 = 0.993;
+/// Required fraction of poses whose source configuration is among the solutions: the
+/// issue's goal. Measured over 1000 configurations: 1.000 on all four arms (0.999, 0.999,
+/// 0.997 and 0.996 with the earlier uniform 256-point grid, before the scan sorted coarse
+/// steps by the branches' bend and refined single crossings straight away).
+const RECOVERY: f64 = 0.999;
+/// Random poses per arm checked against a multi-start numeric search.
+const COMPLETENESS_POSES: usize = 40;
 /// Largest accepted FK error of a solution (m, rad).
 const FK_TOLERANCE: f64 = 1e-10;
 /// A solution matches the source configuration within this (rad).
@@ -112,4 +113,25 @@ fn offset_wrist_arms_are_search_classes_and_recover_every_configuration() {
     }
     eprintln!("{}", report.join("\n"));
     assert!(low.is_empty(), "{}", low.join("\n"));
+}
+
+#[test]
+fn offset_wrist_arms_miss_nothing_a_numeric_search_finds() {
+    let mut report = Vec::new();
+    for (file, base, tip, _) in ARMS {
+        let chain = load(&fixture(file), Some((base, tip)));
+        report.push(crate::ik_cases::miss_nothing_a_numeric_search_finds(
+            file,
+            &chain,
+            COMPLETENESS_POSES,
+        ));
+    }
+    let shipped = "robots/xarm6.yaml";
+    let chain = load(&workspace_root().join(shipped), None);
+    report.push(crate::ik_cases::miss_nothing_a_numeric_search_finds(
+        shipped,
+        &chain,
+        COMPLETENESS_POSES,
+    ));
+    eprintln!("{}", report.join("\n"));
 }

@@ -8,6 +8,7 @@
 //! direction, which it can only if that direction keeps its angle with the fifth axis: the
 //! difference of the two cosines is the branch's error, zero at a solution.
 
+use super::lane::{self, V, X};
 use super::{OffsetWrist, Search};
 use crate::math;
 use nalgebra::{Matrix3, Vector3};
@@ -295,62 +296,157 @@ impl Geometry {
         (self.turns(&reach, &pair, Self::sign(branch)), pair.margin)
     }
 
-    /// A branch's error from its first four joints' angles.
-    fn error(&self, goal: &Goal, turns: &[Turn; 4]) -> f64 {
-        let mut v = self.h[4];
-        for k in (0..4).rev() {
-            v = rotate(&self.h[k], turns[k], &v);
-        }
-        v.dot(&goal.last_axis) - self.wrist_cosine
-    }
-
-    /// Every branch's value at search angle `t`: [`Geometry::error`] with the rotations the
-    /// branches share applied once (`v = R₀R₁R₂R₃h₄`, its error `v·L − h₄·h₅`). The search
+    /// Every branch's value at the `L` search angles `t` at once ([`lane`]; only branch `b`'s
+    /// for `only = Some(b)`): the error `v·L − h₄·h₅` of `v = R₀R₁R₂R₃h₄`, the last axis `L`
+    /// as the target sets it, with the rotations the branches share applied once. The search
     /// joint's rotation is shared by all four branches and the third position joint's by each
-    /// pair, so only the shoulder pair's two rotations are per branch: searching joint 4,
-    /// `u = R₂R₃h₄` per pair and the error `(R₀R₁u)·L`; searching joint 1, `u = R₃h₄` per pair
-    /// and the error `(R₁R₂u)·(R₀ᵀL)`.
-    pub(crate) fn values(&self, goal: &Goal, t: f64) -> [Value; 4] {
-        let search = Turn::of(t);
-        let reach = self.reach(goal, search);
+    /// pair; the shoulder pair's two are per branch, and enter only through their cosines and
+    /// sines, as dot products with parts computed once per pair. Searching joint 4, `u =
+    /// R₂R₃h₄` per pair and the error `(R₀R₁u)·L`; searching joint 1, `u = R₃h₄` per pair and
+    /// the error `(R₁R₂u)·(R₀ᵀL)`.
+    pub(crate) fn values<const L: usize>(
+        &self,
+        goal: &Goal,
+        t: &[f64; L],
+        only: Option<usize>,
+    ) -> [[Value; 4]; L] {
+        let search = lane::Turns::of(t);
         let a = first_position_joint(self.search);
-        let (h4, last) = match self.search {
-            Search::Fourth => (rotate(&self.h[3], search, &self.h[4]), goal.last_axis),
+        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let (x, y, h4, last) = match self.search {
+            Search::Fourth => (
+                lane::rotate(&self.h[3], &search, &V::splat(&(self.wrist - self.c[3])))
+                    .offset(&self.c[3]),
+                V::splat(&goal.wrist),
+                lane::rotate(&self.h[3], &search, &V::splat(&self.h[4])),
+                V::splat(&goal.last_axis),
+            ),
             Search::First => (
-                self.h[4],
-                rotate(&self.h[0], search.negated(), &goal.last_axis),
+                V::splat(&self.wrist),
+                lane::rotate(
+                    &self.h[0],
+                    &search.negated(),
+                    &V::splat(&(goal.wrist - self.c[0])),
+                )
+                .offset(&self.c[0]),
+                V::splat(&self.h[4]),
+                lane::rotate(&self.h[0], &search.negated(), &V::splat(&goal.last_axis)),
             ),
         };
-        let mut out = [Value {
+        // Subproblem 3 (as in `reach`).
+        let (o, c3) = (self.shoulder, self.c[a + 2]);
+        let p = x.offset(&-c3);
+        let q = o - c3;
+        let target = y.offset(&-o);
+        let kp = p.dot_with(h3);
+        let big_a = p.minus(&V::along(h3, kp)).dot_with(&q);
+        let big_b = p.crossed_by(h3).dot_with(&q);
+        let rhs =
+            (p.norm_squared() + q.norm_squared() - target.norm_squared()) * 0.5 - kp * q.dot(h3);
+        let r = (big_a * big_a + big_b * big_b).sqrt();
+        let inverse = X::splat(1.0) / r;
+        let (one, zero) = (X::splat(1.0), X::splat(0.0));
+        let phi = lane::Turns {
+            c: r.above(f64::MIN_POSITIVE, big_a * inverse, one),
+            s: r.above(f64::MIN_POSITIVE, big_b * inverse, zero),
+        };
+        let cosine = r.above(f64::MIN_POSITIVE, rhs * inverse, X::splat(2.0));
+        let cd = cosine.clamp(-1.0, 1.0);
+        let sd = (one - cd * cd).max(0.0).sqrt();
+        let reach_margin = one - cosine * cosine;
+        let thirds = [
+            lane::Turns {
+                c: phi.c * cd - phi.s * sd,
+                s: phi.s * cd + phi.c * sd,
+            },
+            lane::Turns {
+                c: phi.c * cd + phi.s * sd,
+                s: phi.s * cd - phi.c * sd,
+            },
+        ];
+        // The shoulder pair turns the common point onto the target about h1 (the first) and
+        // the moved wrist point onto the common point about h2 (the second). Inside the
+        // domain the parts across each axis have equal lengths, so each turn's cosine and
+        // sine are dot products over one known squared length, with no square root.
+        let a1 = target.dot_with(h1);
+        let across_h1 = target.norm_squared() - a1 * a1;
+        let per_across_h1 = one / across_h1;
+        let target_by_h1 = target.crossed_by(h1).scaled(-one); // target × h1
+        // R₁ᵀL = L∥ + c₁·L⊥ − s₁·(h1 × L).
+        let last_along = V::along(h1, last.dot_with(h1));
+        let last_across = last.minus(&last_along);
+        let last_turned = last.crossed_by(h1);
+        let mut out = [[Value {
             error: 0.0,
             margin: 0.0,
-        }; 4];
-        for i in 0..2 {
-            let pair = self.shoulder_pair(&reach, i);
-            let u = rotate(&self.h[a + 2], pair.third, &h4);
-            for (j, value) in out[2 * i..2 * i + 2].iter_mut().enumerate() {
-                let turns = self.turns(&reach, &pair, Self::sign(j));
-                let v = rotate(
-                    &self.h[a],
-                    turns[a],
-                    &rotate(&self.h[a + 1], turns[a + 1], &u),
+        }; 4]; L];
+        for (i, third) in thirds.iter().enumerate() {
+            if only.is_some_and(|b| b / 2 != i) {
+                continue;
+            }
+            // Subproblem 2 (as in `shoulder_pair`).
+            let moved = lane::rotate(h3, third, &p).offset(&(c3 - o));
+            let a2 = moved.dot_with(h2);
+            let per_sin2 = 1.0 / self.shoulder_sin2;
+            let alpha = (a1 - a2 * self.shoulder_cosine) * per_sin2;
+            let beta = (a2 - a1 * self.shoulder_cosine) * per_sin2;
+            let in_plane = V::along(h1, alpha).plus(&V::along(h2, beta));
+            let radius = (target.norm_squared() + moved.norm_squared()) * 0.5;
+            let gamma2 = (radius - in_plane.norm_squared()) * per_sin2;
+            let across = V::along(&self.shoulder_cross, gamma2.max(0.0).sqrt());
+            let margin =
+                reach_margin.min(gamma2 * self.shoulder_sin2 / radius.max(f64::MIN_POSITIVE));
+            let across_h2 = moved.norm_squared() - a2 * a2;
+            let per_across_h2 = one / across_h2;
+            let h2_by_moved = moved.crossed_by(h2);
+            // R₂u = u∥ + c₂·u⊥ + s₂·(h2 × u), dotted with the three parts of R₁ᵀL.
+            let u = lane::rotate(h3, third, &h4);
+            let u_along = V::along(h2, u.dot_with(h2));
+            let parts = [u_along, u.minus(&u_along), u.crossed_by(h2)];
+            let dots = parts.map(|part| {
+                [
+                    part.dot(&last_along),
+                    part.dot(&last_across),
+                    part.dot(&last_turned),
+                ]
+            });
+            for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
+                if only.is_some_and(|b| b % 2 != j) {
+                    continue;
+                }
+                let common = in_plane.plus(&across.scaled(X::splat(sign)));
+                let c1 = across_h1.above(
+                    f64::MIN_POSITIVE,
+                    (common.dot(&target) - a1 * a1) * per_across_h1,
+                    one,
                 );
-                *value = Value {
-                    error: v.dot(&last) - self.wrist_cosine,
-                    margin: pair.margin,
-                };
+                let s1 = across_h1.above(
+                    f64::MIN_POSITIVE,
+                    common.dot(&target_by_h1) * per_across_h1,
+                    zero,
+                );
+                let c2 = across_h2.above(
+                    f64::MIN_POSITIVE,
+                    (common.dot(&moved) - a2 * a2) * per_across_h2,
+                    one,
+                );
+                let s2 = across_h2.above(
+                    f64::MIN_POSITIVE,
+                    common.dot(&h2_by_moved) * per_across_h2,
+                    zero,
+                );
+                let with = |d: &[X<L>; 3]| d[0] + c1 * d[1] - s1 * d[2];
+                let error =
+                    with(&dots[0]) + c2 * with(&dots[1]) + s2 * with(&dots[2]) - self.wrist_cosine;
+                for (lane, values) in out.iter_mut().enumerate() {
+                    values[2 * i + j] = Value {
+                        error: error.0[lane],
+                        margin: margin.0[lane],
+                    };
+                }
             }
         }
         out
-    }
-
-    /// Branch `branch`'s value at search angle `t`.
-    pub(crate) fn branch_value(&self, goal: &Goal, t: f64, branch: usize) -> Value {
-        let (turns, margin) = self.position(goal, Turn::of(t), branch);
-        Value {
-            error: self.error(goal, &turns),
-            margin,
-        }
     }
 
     /// All six angles of `branch` at search angle `t` (the wrist pair from the remaining

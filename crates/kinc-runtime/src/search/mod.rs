@@ -40,11 +40,13 @@
 //! ```
 
 pub(crate) mod branches;
+mod lane;
 pub(crate) mod scan;
 
 use crate::ik::solutions::Candidates;
 use crate::poe::{Poe6, Vec3};
 use branches::Geometry;
+use lane::LANES;
 use nalgebra::{Matrix3, Vector3};
 
 /// Which joint the search fixes.
@@ -82,12 +84,12 @@ struct TargetBranches<'a> {
 }
 
 impl scan::Branches for TargetBranches<'_> {
-    fn all(&self, t: f64) -> [branches::Value; scan::BRANCHES] {
-        self.geometry.values(self.goal, t)
+    fn all(&self, t: &[f64; LANES]) -> [[branches::Value; scan::BRANCHES]; LANES] {
+        self.geometry.values(self.goal, t, None)
     }
 
     fn one(&self, t: f64, b: usize) -> branches::Value {
-        self.geometry.branch_value(self.goal, t, b)
+        self.geometry.values(self.goal, &[t], Some(b))[0][b]
     }
 }
 

@@ -1,22 +1,35 @@
-//! Finding every zero of a few branch functions of one periodic variable: sample a grid
-//! (finer in the steps next to the end of a branch's domain, where domains close and open
-//! again and roots pair up within a step), bracket sign changes (also against the boundary
-//! where a branch stops existing), probe near-tangent minima (also between the last sample
-//! and a branch's end), and refine each bracket by the Illinois method, following one branch
-//! at a time.
+//! Finding every zero of a few branch functions of one periodic variable. A coarse grid
+//! (evaluated [`LANES`] angles at a time) sorts each step of each branch ([`classify`]):
+//! steps too far from zero for the branch's bend to reach it hold no root and are skipped,
+//! steps where a branch crosses zero too steeply to turn back hold one root and go straight
+//! to refinement, and the rest are sampled again at a finer grid (finer still next to the end
+//! of a branch's domain, where domains close and open again and roots pair up within a
+//! step). There sign changes are bracketed (also against the boundary where a branch stops
+//! existing), near-tangent minima probed (also between the last sample and a branch's end),
+//! and each bracket refined by the Illinois method, following one branch at a time.
 
 use super::branches::Value;
+use super::lane::LANES;
+use core::cell::Cell;
 use core::f64::consts::{PI, TAU};
 
-/// Grid points over one turn of the search joint.
-pub(crate) const SAMPLES: usize = 256;
+/// Coarse grid points over one turn of the search joint.
+const SAMPLES: usize = 32;
 
-/// A grid step next to a sample where some branch's margin is within this of zero is scanned
-/// again at [`REFINE`] times the resolution.
+/// Finer grid steps per coarse step, where a branch may have roots that [`classify`] cannot
+/// rule out (the finer grid has 256 points per turn).
+const SPLIT: usize = 8;
+
+/// How many times more bent than its samples show it a branch is assumed to be between them,
+/// when [`classify`] rules out roots in a coarse step.
+const BEND: f64 = 4.0;
+
+/// A finer grid step next to a sample where some branch's margin is within this of zero is
+/// scanned again at [`REFINE`] times the resolution.
 const NEAR_END: f64 = 3e-3;
 
-/// The finer grid's points per grid step near a branch's end.
-const REFINE: usize = 8;
+/// Steps per finer grid step near a branch's end.
+const REFINE: usize = 5;
 
 /// Branches evaluated together at each search angle.
 pub(crate) const BRANCHES: usize = 4;
@@ -47,6 +60,10 @@ const DIP_WIDTH: f64 = 1e-10;
 /// The golden section's smaller part, `(3 − √5) / 2`.
 const GOLDEN: f64 = 0.381_966_011_250_105_1;
 
+/// A point inside a branch's domain with a margin this small is its boundary (the branch's
+/// error there is within about the margin's square root of its value at the boundary).
+const EDGE_MARGIN: f64 = 1e-18;
+
 /// Bisection steps locating the boundary of a branch's domain.
 const BOUNDARY_STEPS: usize = 40;
 
@@ -55,55 +72,182 @@ const REFINE_STEPS: usize = 80;
 
 /// The branch functions of one search angle whose zeros the scan finds.
 pub(crate) trait Branches {
-    /// Every branch's value at search angle `t`.
-    fn all(&self, t: f64) -> [Value; BRANCHES];
+    /// Every branch's value at [`LANES`] search angles `t` at once.
+    fn all(&self, t: &[f64; LANES]) -> [[Value; BRANCHES]; LANES];
     /// Branch `b`'s value at `t` alone (refinement follows one branch, at a third of the cost).
     fn one(&self, t: f64, b: usize) -> Value;
 }
 
+/// The branch functions being scanned, and the domain boundaries located so far.
+struct Scan<'a, F> {
+    branches: &'a F,
+    /// Per pair of branches (the two signs of one subproblem 2, which share their domain):
+    /// the last boundary located, as `(inside, outside, boundary)` angles, for the partner
+    /// to reuse.
+    edges: Cell<[Option<(f64, f64, f64)>; BRANCHES / 2]>,
+}
+
+/// A search angle with every branch's value there.
+type Sample = (f64, [Value; BRANCHES]);
+
 /// Calls `found(t, branch, singular)` for every zero `t` of every branch of `f`.
-pub(crate) fn zeros<F>(f: &F, found: &mut impl FnMut(f64, usize, bool))
+pub(crate) fn zeros<F>(branches: &F, found: &mut impl FnMut(f64, usize, bool))
 where
     F: Branches,
 {
+    let f = &Scan {
+        branches,
+        edges: Cell::new([None; BRANCHES / 2]),
+    };
     let step = TAU / SAMPLES as f64;
     let at = |k: usize| -PI + step * k as f64;
-    let mut grid = [[Value {
-        error: 0.0,
-        margin: -1.0,
-    }; BRANCHES]; SAMPLES];
+    let mut grid = [(0.0, [OUTSIDE; BRANCHES]); SAMPLES];
     for (k, g) in grid.iter_mut().enumerate() {
-        *g = f.all(at(k));
+        g.0 = at(k);
     }
-    let sample = |k: usize| (at(k), grid[k % SAMPLES]);
+    evaluate(f, &mut grid);
+    let grid = grid.map(|g| g.1);
+    // Coarse samples `k - 1 ..= k + 2` around step `k`, with angles increasing through it.
+    let around = |k: usize| -> [Sample; 4] {
+        core::array::from_fn(|i| {
+            let j = k + SAMPLES + i - 1;
+            (at(k) + step * (i as f64 - 1.0), grid[j % SAMPLES])
+        })
+    };
+    // The last finer point of the step before, where it was scanned finely.
+    let mut last_fine: Option<Sample> = None;
     for k in 0..SAMPLES {
-        let (before, start, end) = (sample(k + SAMPLES - 1), sample(k), sample(k + 1));
-        let (before, end) = ((start.0 - step, before.1), (start.0 + step, end.1));
-        // Near a branch's end its domain can close and open again, and its roots pair up,
-        // within a grid step: there the step is scanned at a finer grid.
-        let near = |b: usize| near_end(&start.1[b]) || near_end(&end.1[b]);
-        let mut points = None;
-        for b in 0..BRANCHES {
-            let probe = |(t, values): (f64, [Value; BRANCHES])| Probe::at(t, values[b]);
-            if !near(b) {
-                interval(f, b, [before, start, end].map(probe), found);
-                continue;
+        let coarse = around(k);
+        let steps: [Step; BRANCHES] = core::array::from_fn(|b| classify(&coarse.map(|c| c.1[b])));
+        for (b, step) in steps.iter().enumerate() {
+            if *step == Step::Crossing {
+                let (u, v) = (coarse[1], coarse[2]);
+                let (eu, ev) = (u.1[b].error, v.1[b].error);
+                found(illinois(f, b, u.0, v.0, eu, ev), b, false);
             }
-            let points = points.get_or_insert_with(|| {
-                let fine = step / REFINE as f64;
-                // `before`, `start`, the finer points between, `end`.
-                let mut points = [before; REFINE + 2];
-                points[1] = start;
-                points[REFINE + 1] = end;
-                for (i, point) in (1..).zip(&mut points[2..=REFINE]) {
-                    let t = start.0 + fine * i as f64;
-                    *point = (t, f.all(t));
-                }
-                points
-            });
-            for window in points.windows(3) {
-                interval(f, b, [window[0], window[1], window[2]].map(probe), found);
+        }
+        let scan = steps.map(|s| s == Step::Fine);
+        if !scan.contains(&true) {
+            last_fine = None;
+            continue;
+        }
+        // `before`, the step's start, its finer points, its end.
+        let mut points = [coarse[0]; SPLIT + 2];
+        if let Some(before) = last_fine {
+            points[0] = before;
+        }
+        points[1] = coarse[1];
+        points[SPLIT + 1] = coarse[2];
+        let fine = step / SPLIT as f64;
+        for (i, point) in (1..).zip(&mut points[2..=SPLIT]) {
+            point.0 = coarse[1].0 + fine * i as f64;
+        }
+        evaluate(f, &mut points[2..=SPLIT]);
+        for window in points.windows(3) {
+            fine_step(f, scan, [window[0], window[1], window[2]], found);
+        }
+        last_fine = Some(points[SPLIT]);
+    }
+}
+
+/// A placeholder value (outside every branch's domain) before a sample is evaluated.
+const OUTSIDE: Value = Value {
+    error: 0.0,
+    margin: -1.0,
+};
+
+/// Every branch's value at each sample's angle, [`LANES`] samples at a time.
+fn evaluate<F>(f: &Scan<'_, F>, samples: &mut [Sample])
+where
+    F: Branches,
+{
+    for chunk in samples.chunks_mut(LANES) {
+        let last = chunk[chunk.len() - 1].0;
+        let angles = core::array::from_fn(|i| chunk.get(i).map_or(last, |s| s.0));
+        for (sample, values) in chunk.iter_mut().zip(f.branches.all(&angles)) {
+            sample.1 = values;
+        }
+    }
+}
+
+/// What a coarse step holds for one branch.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Step {
+    /// No root.
+    Quiet,
+    /// Exactly one root, where the branch crosses zero.
+    Crossing,
+    /// Maybe roots: scanned at the finer grid.
+    Fine,
+}
+
+/// What the coarse step between the middle two of four consecutive coarse samples of a
+/// branch holds. The branch is taken to bend at most [`BEND`] times as much as the samples
+/// show. Inside its domain (and not near its end) at all four samples, the step is quiet
+/// if both ends are the same sign and farther from zero than the bent branch could reach
+/// between them, and a single crossing if the ends differ in sign and the branch is too
+/// steep for the bend to turn it back. Outside its domain at all four, it is quiet if the
+/// margin stays far enough below zero (by the same bound) to hold no island of the domain.
+fn classify(values: &[Value; 4]) -> Step {
+    // The largest second difference, and how far that bend can take the branch from the
+    // straight line between the step's ends (an eighth of it) or turn its slope (a half).
+    let bend = |x: [f64; 4]| {
+        BEND * f64::max(
+            (x[0] - 2.0 * x[1] + x[2]).abs(),
+            (x[1] - 2.0 * x[2] + x[3]).abs(),
+        )
+    };
+    let margins = values.map(|v| v.margin);
+    if values.iter().all(|v| v.margin >= NEAR_END) {
+        let e = values.map(|v| v.error);
+        let bend = bend(e);
+        if !crosses(e[1], e[2]) {
+            if e[1].abs().min(e[2].abs()) > bend / 8.0 {
+                return Step::Quiet;
             }
+        } else if (e[2] - e[1]).abs() > bend / 2.0 {
+            return Step::Crossing;
+        }
+    } else if margins.iter().all(|&m| m < -ISLAND)
+        && -margins[1].max(margins[2]) > bend(margins) / 8.0
+    {
+        return Step::Quiet;
+    }
+    Step::Fine
+}
+
+/// One finer step `[start, end]` of the branches `scan` says may have a root there (`before`
+/// the point before it): near a branch's end its domain can close and open again, and its
+/// roots pair up, within the step, so there the step is scanned at [`REFINE`] times the
+/// resolution.
+fn fine_step<F>(
+    f: &Scan<'_, F>,
+    scan: [bool; BRANCHES],
+    [before, start, end]: [Sample; 3],
+    found: &mut impl FnMut(f64, usize, bool),
+) where
+    F: Branches,
+{
+    let mut points = None;
+    for b in (0..BRANCHES).filter(|&b| scan[b]) {
+        let probe = |(t, values): Sample| Probe::at(t, values[b]);
+        if !(near_end(&start.1[b]) || near_end(&end.1[b])) {
+            interval(f, b, [before, start, end].map(probe), found);
+            continue;
+        }
+        let points = points.get_or_insert_with(|| {
+            let finer = (end.0 - start.0) / REFINE as f64;
+            let mut points = [before; REFINE + 2];
+            points[1] = start;
+            points[REFINE + 1] = end;
+            for (i, point) in (1..).zip(&mut points[2..=REFINE]) {
+                point.0 = start.0 + finer * i as f64;
+            }
+            evaluate(f, &mut points[2..=REFINE]);
+            points
+        });
+        for window in points.windows(3) {
+            interval(f, b, [window[0], window[1], window[2]].map(probe), found);
         }
     }
 }
@@ -115,8 +259,12 @@ fn near_end(value: &Value) -> bool {
 
 /// Every root of branch `b` between `u` and `v` (neighbouring samples, `prev` the one before
 /// `u`): a sign change, a dip that hides two, a domain boundary, or an island of the domain.
-fn interval<F>(f: &F, b: usize, [prev, u, v]: [Probe; 3], found: &mut impl FnMut(f64, usize, bool))
-where
+fn interval<F>(
+    f: &Scan<'_, F>,
+    b: usize,
+    [prev, u, v]: [Probe; 3],
+    found: &mut impl FnMut(f64, usize, bool),
+) where
     F: Branches,
 {
     match (u.inside(), v.inside()) {
@@ -148,8 +296,12 @@ where
 /// same-signed dip of `|error|` at `u` may hide two roots between the neighbours. A neighbour
 /// outside the domain is replaced by the domain's boundary between it and `u` (where a
 /// branch ends, it often turns back towards zero within one grid step).
-fn dip<F>(f: &F, b: usize, [prev, u, next]: [Probe; 3], found: &mut impl FnMut(f64, usize, bool))
-where
+fn dip<F>(
+    f: &Scan<'_, F>,
+    b: usize,
+    [prev, u, next]: [Probe; 3],
+    found: &mut impl FnMut(f64, usize, bool),
+) where
     F: Branches,
 {
     let prev = if prev.inside() {
@@ -174,7 +326,14 @@ fn dips(a: f64, b: f64, c: f64) -> bool {
 
 /// A root of branch `b` in `[lo, hi]`, whose ends have opposite signs (regula falsi with the
 /// Illinois modification: superlinear, and never leaves the bracket).
-fn illinois<F>(f: &F, b: usize, mut lo: f64, mut hi: f64, mut flo: f64, mut fhi: f64) -> f64
+fn illinois<F>(
+    f: &Scan<'_, F>,
+    b: usize,
+    mut lo: f64,
+    mut hi: f64,
+    mut flo: f64,
+    mut fhi: f64,
+) -> f64
 where
     F: Branches,
 {
@@ -187,7 +346,7 @@ where
         if !t.is_finite() || (t - lo) * (t - hi) > 0.0 {
             t = 0.5 * (lo + hi);
         }
-        let ft = f.one(t, b).error;
+        let ft = f.branches.one(t, b).error;
         if ft.abs() <= 1e-16 {
             return t;
         }
@@ -212,14 +371,22 @@ where
 
 /// The boundary of a branch's domain between a sample `inside` it and the search angle
 /// `outside` (outside it): the last point inside, to [`WIDTH`].
-fn edge<F>(f: &F, b: usize, inside: Probe, outside: f64) -> Probe
+fn edge<F>(f: &Scan<'_, F>, b: usize, inside: Probe, outside: f64) -> Probe
 where
     F: Branches,
 {
+    // The branch's partner shares its domain: a boundary it located is this branch's too.
+    let pair = b / 2;
+    if let Some((from, towards, at)) = f.edges.get()[pair]
+        && from == inside.t
+        && towards == outside
+    {
+        return Probe::at(at, f.branches.one(at, b));
+    }
     // The margin crosses zero linearly at the boundary: regula falsi (Illinois) on it.
     let (mut a, mut z) = (inside.t, outside);
     let mut edge = inside.value;
-    let mut outer = f.one(z, b).margin;
+    let mut outer = f.branches.one(z, b).margin;
     let mut side = 0i8;
     for _ in 0..BOUNDARY_STEPS {
         if (z - a).abs() <= WIDTH {
@@ -229,10 +396,13 @@ where
         if !m.is_finite() || (m - a) * (m - z) >= 0.0 {
             m = 0.5 * (a + z);
         }
-        let v = f.one(m, b);
+        let v = f.branches.one(m, b);
         if v.margin >= 0.0 {
             a = m;
             edge = v;
+            if v.margin <= EDGE_MARGIN {
+                break;
+            }
             if side == 1 {
                 outer *= 0.5;
             }
@@ -246,6 +416,9 @@ where
             side = -1;
         }
     }
+    let mut edges = f.edges.get();
+    edges[pair] = Some((inside.t, outside, a));
+    f.edges.set(edges);
     Probe::at(a, edge)
 }
 
@@ -253,7 +426,7 @@ where
 /// locate the boundary ([`edge`]), bracket every root between `inside` and it, and return the
 /// boundary point.
 fn boundary<F>(
-    f: &F,
+    f: &Scan<'_, F>,
     b: usize,
     inside: Probe,
     outside: f64,
@@ -274,7 +447,7 @@ where
         let value = if k == BOUNDARY_SAMPLES {
             inside.value
         } else {
-            f.one(t, b)
+            f.branches.one(t, b)
         };
         if value.margin < 0.0 {
             continue;
@@ -320,7 +493,7 @@ impl Probe {
 /// narrower than [`DIP_WIDTH`] (the lowest point returned with `false`). A key of `None`
 /// ends the search with nothing.
 fn descend<F>(
-    f: &F,
+    f: &Scan<'_, F>,
     b: usize,
     points: [Probe; 3],
     key: impl Fn(&Value) -> Option<f64>,
@@ -345,7 +518,7 @@ where
                 m.t + GOLDEN * (z.t - m.t)
             };
         }
-        let value = f.one(probe, b);
+        let value = f.branches.one(probe, b);
         let point = Probe {
             t: probe,
             value,
@@ -378,8 +551,13 @@ where
 /// Near a same-signed dip of `|e|` at the middle of `t0 < t1 < t2`: look for the dip's
 /// bottom ([`descend`]). A sign change there brackets two roots; a bottom this close to zero
 /// is a double root.
-fn tangent<F>(f: &F, b: usize, t: [f64; 3], e: [f64; 3], found: &mut impl FnMut(f64, usize, bool))
-where
+fn tangent<F>(
+    f: &Scan<'_, F>,
+    b: usize,
+    t: [f64; 3],
+    e: [f64; 3],
+    found: &mut impl FnMut(f64, usize, bool),
+) where
     F: Branches,
 {
     let side = if e[1] < 0.0 { -1.0 } else { 1.0 };
@@ -416,7 +594,7 @@ where
 /// for a point inside it ([`descend`] on the negated margin), and bracket the roots between
 /// it and the island's two boundaries.
 fn island<F>(
-    f: &F,
+    f: &Scan<'_, F>,
     b: usize,
     t: [f64; 3],
     margins: [f64; 3],
