@@ -82,33 +82,88 @@ pub(crate) struct Goal {
     last_axis: Vector3<f64>,
 }
 
-/// Subproblem 3's part of the four branches at one search angle.
-struct Reach {
-    /// The search joint's angle.
-    search: Turn,
+/// Subproblem 3's part of the four branches at `L` search angles.
+struct Reach<const L: usize> {
     /// `Y − O`: where the shoulder pair must turn the wrist point, from the shoulder.
-    target: Vector3<f64>,
+    target: V<L>,
     /// The wrist point from the third position joint's axis point.
-    p: Vector3<f64>,
+    p: V<L>,
+    /// The fifth axis, turned by the search joint when it comes before it.
+    h4: V<L>,
+    /// The last axis `L` as the target sets it, turned back by the search joint when it
+    /// comes first.
+    last: V<L>,
     /// Subproblem 3's margin (negative when it has no real solution).
-    margin: f64,
+    margin: X<L>,
     /// The third position joint's two solutions.
-    third: [Turn; 2],
+    thirds: [lane::Turns<L>; 2],
+    /// The target's turn about `h1` ([`Across`]).
+    target_across: Across<L>,
+}
+
+/// A vector's part across a shoulder axis `k`, for the turns onto and from it: its length
+/// along `k`, the squared length of its part across, and `k × v` for the sine.
+struct Across<const L: usize> {
+    along: X<L>,
+    squared: X<L>,
+    per_squared: X<L>,
+    turned: V<L>,
+}
+
+impl<const L: usize> Across<L> {
+    fn of(k: &Vector3<f64>, v: &V<L>) -> Across<L> {
+        let along = v.dot_with(k);
+        let squared = v.norm_squared() - along * along;
+        Across {
+            along,
+            squared,
+            per_squared: X::splat(1.0) / squared,
+            turned: v.crossed_by(k),
+        }
+    }
+
+    /// The cosine and sine of the turn about `k` between `other` and this vector (`other`
+    /// first when `from_other`), `other` having this vector's part along `k` and a part
+    /// across `k` of the same length: `(a⊥·b⊥, k·(a × b)) / ‖b⊥‖²`, no square root.
+    fn turn(&self, v: &V<L>, other: &V<L>, from_other: bool) -> lane::Turns<L> {
+        let per_squared = self.per_squared;
+        // k·(other × v) = other·(v × k) = −other·(k × v).
+        let sine = other.dot(&self.turned) * per_squared;
+        lane::Turns {
+            c: self.squared.above(
+                f64::MIN_POSITIVE,
+                (other.dot(v) - self.along * self.along) * per_squared,
+                X::splat(1.0),
+            ),
+            s: self.squared.above(
+                f64::MIN_POSITIVE,
+                if from_other { -sine } else { sine },
+                X::splat(0.0),
+            ),
+        }
+    }
 }
 
 /// Subproblem 2's part of two branches: the shoulder pair's two solutions, `in_plane ±
 /// across`.
-struct ShoulderPair {
-    /// The third position joint's angle.
-    third: Turn,
+struct ShoulderPair<const L: usize> {
     /// The wrist point turned by the third position joint, from the shoulder.
-    moved: Vector3<f64>,
+    moved: V<L>,
     /// The common point's part in the plane of the two shoulder axes.
-    in_plane: Vector3<f64>,
+    in_plane: V<L>,
     /// Its part across that plane (along `h1 × h2`).
-    across: Vector3<f64>,
+    across: V<L>,
     /// Both subproblems' margin (see [`Value`]).
-    margin: f64,
+    margin: X<L>,
+    /// The moved wrist point's turn about `h2` ([`Across`]).
+    moved_across: Across<L>,
+}
+
+/// The shoulder pair's turns on one branch: `first` turns the common point onto the target
+/// about `h1`, `second` the moved wrist point onto the common point about `h2`.
+struct ShoulderTurns<const L: usize> {
+    first: lane::Turns<L>,
+    second: lane::Turns<L>,
 }
 
 /// The geometry in vector form, derived once per call from the constant table.
@@ -183,136 +238,12 @@ impl Geometry {
         }
     }
 
-    /// What the four branches at search angle `t` share: subproblem 3's two solutions for
-    /// the third position joint.
-    fn reach(&self, goal: &Goal, t: Turn) -> Reach {
-        let a = first_position_joint(self.search);
-        let (x, y) = match self.search {
-            Search::Fourth => (
-                self.c[3] + rotate(&self.h[3], t, &(self.wrist - self.c[3])),
-                goal.wrist,
-            ),
-            Search::First => (
-                self.wrist,
-                self.c[0] + rotate(&self.h[0], t.negated(), &(goal.wrist - self.c[0])),
-            ),
-        };
-        let o = self.shoulder;
-        let h3 = &self.h[a + 2];
-        let c3 = self.c[a + 2];
-        // Subproblem 3: the third position joint sets the wrist point's distance from O.
-        let p = x - c3;
-        let q = o - c3;
-        let d2 = (y - o).norm_squared();
-        let kp = h3.dot(&p);
-        let big_a = q.dot(&(p - h3 * kp));
-        let big_b = q.dot(&h3.cross(&p));
-        let rhs = 0.5 * (p.norm_squared() + q.norm_squared() - d2) - q.dot(h3) * kp;
-        let r = math::sqrt(big_a * big_a + big_b * big_b);
-        let (phi, cosine) = if r > f64::MIN_POSITIVE {
-            (
-                Turn {
-                    c: big_a / r,
-                    s: big_b / r,
-                },
-                rhs / r,
-            )
-        } else {
-            (Turn::ZERO, 2.0)
-        };
-        let cd = cosine.clamp(-1.0, 1.0);
-        let sd = math::sqrt((1.0 - cd * cd).max(0.0));
-        Reach {
-            search: t,
-            target: y - o,
-            p,
-            margin: 1.0 - cosine * cosine,
-            third: [
-                Turn {
-                    c: phi.c * cd - phi.s * sd,
-                    s: phi.s * cd + phi.c * sd,
-                },
-                Turn {
-                    c: phi.c * cd + phi.s * sd,
-                    s: phi.s * cd - phi.c * sd,
-                },
-            ],
-        }
-    }
-
-    /// Subproblem 2 for the third position joint's solution `i`: where the shoulder pair
-    /// turns the wrist point, for branches `2i` and `2i + 1` (its two solutions).
-    fn shoulder_pair(&self, reach: &Reach, i: usize) -> ShoulderPair {
-        let a = first_position_joint(self.search);
-        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
-        let (c3, o, target) = (self.c[a + 2], self.shoulder, &reach.target);
-        // Subproblem 2: R(h1, θ1)·R(h2, θ2)·(U − O) = Y − O.
-        let (c12, cross, sin2) = (
-            self.shoulder_cosine,
-            &self.shoulder_cross,
-            self.shoulder_sin2,
-        );
-        let moved = c3 + rotate(h3, reach.third[i], &reach.p) - o;
-        let (a1, a2) = (h1.dot(target), h2.dot(&moved));
-        let alpha = (a1 - c12 * a2) / sin2;
-        let beta = (a2 - c12 * a1) / sin2;
-        let in_plane = h1 * alpha + h2 * beta;
-        let radius = 0.5 * (target.norm_squared() + moved.norm_squared());
-        let gamma2 = (radius - in_plane.norm_squared()) / sin2;
-        ShoulderPair {
-            third: reach.third[i],
-            moved,
-            in_plane,
-            across: cross * math::sqrt(gamma2.max(0.0)),
-            margin: reach
-                .margin
-                .min(gamma2 * sin2 / radius.max(f64::MIN_POSITIVE)),
-        }
-    }
-
-    /// The first four joints' angles of one of `pair`'s two branches (`sign` ±1).
-    fn turns(&self, reach: &Reach, pair: &ShoulderPair, sign: f64) -> [Turn; 4] {
-        let a = first_position_joint(self.search);
-        let (h1, h2) = (&self.h[a], &self.h[a + 1]);
-        let common = pair.in_plane + pair.across * sign;
-        let mut turns = [Turn::ZERO; 4];
-        let search_index = 3 - 3 * a; // 3 when a = 0, 0 when a = 1
-        turns[search_index] = reach.search;
-        turns[a] = turn_onto(h1, &common, &reach.target);
-        turns[a + 1] = turn_onto(h2, &pair.moved, &common);
-        turns[a + 2] = pair.third;
-        turns
-    }
-
-    /// The sign of subproblem 2's solution on `branch`.
-    fn sign(branch: usize) -> f64 {
-        if branch.is_multiple_of(2) { 1.0 } else { -1.0 }
-    }
-
-    /// The first four joints' angles of `branch` at search angle `t`.
-    fn position(&self, goal: &Goal, t: Turn, branch: usize) -> ([Turn; 4], f64) {
-        let reach = self.reach(goal, t);
-        let pair = self.shoulder_pair(&reach, branch / 2);
-        (self.turns(&reach, &pair, Self::sign(branch)), pair.margin)
-    }
-
-    /// Every branch's value at the `L` search angles `t` at once ([`lane`]; only branch `b`'s
-    /// for `only = Some(b)`): the error `v·L − h₄·h₅` of `v = R₀R₁R₂R₃h₄`, the last axis `L`
-    /// as the target sets it, with the rotations the branches share applied once. The search
-    /// joint's rotation is shared by all four branches and the third position joint's by each
-    /// pair; the shoulder pair's two are per branch, and enter only through their cosines and
-    /// sines, as dot products with parts computed once per pair. Searching joint 4, `u =
-    /// R₂R₃h₄` per pair and the error `(R₀R₁u)·L`; searching joint 1, `u = R₃h₄` per pair and
-    /// the error `(R₁R₂u)·(R₀ᵀL)`.
-    pub(crate) fn values<const L: usize>(
-        &self,
-        goal: &Goal,
-        t: &[f64; L],
-        only: Option<usize>,
-    ) -> [[Value; 4]; L] {
+    /// What the four branches at the search angles `t` share: subproblem 3's two solutions
+    /// for the third position joint (the joint after the shoulder pair sets the wrist point's
+    /// distance from `O`).
+    fn reach<const L: usize>(&self, goal: &Goal, t: &[f64; L]) -> Reach<L> {
         let search = lane::Turns::of(t);
         let a = first_position_joint(self.search);
-        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
         let (x, y, h4, last) = match self.search {
             Search::Fourth => (
                 lane::rotate(&self.h[3], &search, &V::splat(&(self.wrist - self.c[3])))
@@ -333,8 +264,7 @@ impl Geometry {
                 lane::rotate(&self.h[0], &search.negated(), &V::splat(&goal.last_axis)),
             ),
         };
-        // Subproblem 3 (as in `reach`).
-        let (o, c3) = (self.shoulder, self.c[a + 2]);
+        let (o, h3, c3) = (self.shoulder, &self.h[a + 2], self.c[a + 2]);
         let p = x.offset(&-c3);
         let q = o - c3;
         let target = y.offset(&-o);
@@ -353,95 +283,114 @@ impl Geometry {
         let cosine = r.above(f64::MIN_POSITIVE, rhs * inverse, X::splat(2.0));
         let cd = cosine.clamp(-1.0, 1.0);
         let sd = (one - cd * cd).max(0.0).sqrt();
-        let reach_margin = one - cosine * cosine;
-        let thirds = [
-            lane::Turns {
-                c: phi.c * cd - phi.s * sd,
-                s: phi.s * cd + phi.c * sd,
-            },
-            lane::Turns {
-                c: phi.c * cd + phi.s * sd,
-                s: phi.s * cd - phi.c * sd,
-            },
-        ];
-        // The shoulder pair turns the common point onto the target about h1 (the first) and
-        // the moved wrist point onto the common point about h2 (the second). Inside the
-        // domain the parts across each axis have equal lengths, so each turn's cosine and
-        // sine are dot products over one known squared length, with no square root.
-        let a1 = target.dot_with(h1);
-        let across_h1 = target.norm_squared() - a1 * a1;
-        let per_across_h1 = one / across_h1;
-        let target_by_h1 = target.crossed_by(h1).scaled(-one); // target × h1
+        Reach {
+            target_across: Across::of(&self.h[a], &target),
+            target,
+            p,
+            h4,
+            last,
+            margin: one - cosine * cosine,
+            thirds: [
+                lane::Turns {
+                    c: phi.c * cd - phi.s * sd,
+                    s: phi.s * cd + phi.c * sd,
+                },
+                lane::Turns {
+                    c: phi.c * cd + phi.s * sd,
+                    s: phi.s * cd - phi.c * sd,
+                },
+            ],
+        }
+    }
+
+    /// Subproblem 2 for the third position joint's solution `i`: where the shoulder pair
+    /// turns the wrist point, `R(h1, θ1)·R(h2, θ2)·(U − O) = Y − O`, for branches `2i` and
+    /// `2i + 1` (its two solutions).
+    fn shoulder_pair<const L: usize>(&self, reach: &Reach<L>, i: usize) -> ShoulderPair<L> {
+        let a = first_position_joint(self.search);
+        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let (c3, o, target) = (self.c[a + 2], self.shoulder, &reach.target);
+        let moved = lane::rotate(h3, &reach.thirds[i], &reach.p).offset(&(c3 - o));
+        let (a1, a2) = (target.dot_with(h1), moved.dot_with(h2));
+        let per_sin2 = 1.0 / self.shoulder_sin2;
+        let alpha = (a1 - a2 * self.shoulder_cosine) * per_sin2;
+        let beta = (a2 - a1 * self.shoulder_cosine) * per_sin2;
+        let in_plane = V::along(h1, alpha).plus(&V::along(h2, beta));
+        let radius = (target.norm_squared() + moved.norm_squared()) * 0.5;
+        let gamma2 = (radius - in_plane.norm_squared()) * per_sin2;
+        ShoulderPair {
+            moved_across: Across::of(h2, &moved),
+            moved,
+            in_plane,
+            across: V::along(&self.shoulder_cross, gamma2.max(0.0).sqrt()),
+            margin: reach
+                .margin
+                .min(gamma2 * self.shoulder_sin2 / radius.max(f64::MIN_POSITIVE)),
+        }
+    }
+
+    /// The shoulder pair's turns on the branch of `pair` with `sign` (±1): the common point
+    /// has the target's part along `h1` and the moved point's along `h2`, and inside the
+    /// domain parts across of the same lengths.
+    fn shoulder_turns<const L: usize>(
+        reach: &Reach<L>,
+        pair: &ShoulderPair<L>,
+        sign: f64,
+    ) -> ShoulderTurns<L> {
+        let common = pair.in_plane.plus(&pair.across.scaled(X::splat(sign)));
+        ShoulderTurns {
+            first: reach.target_across.turn(&reach.target, &common, true),
+            second: pair.moved_across.turn(&pair.moved, &common, false),
+        }
+    }
+
+    /// Every branch's value at the `L` search angles `t` at once ([`lane`]; only branch `b`'s
+    /// for `only = Some(b)`): the error `v·L − h₄·h₅` of `v = R₀R₁R₂R₃h₄`, the last axis `L`
+    /// as the target sets it, with the rotations the branches share applied once. The search
+    /// joint's rotation is shared by all four branches and the third position joint's by each
+    /// pair; the shoulder pair's two are per branch, and enter only through their cosines and
+    /// sines, as dot products with parts computed once per pair. Searching joint 4, `u =
+    /// R₂R₃h₄` per pair and the error `(R₀R₁u)·L`; searching joint 1, `u = R₃h₄` per pair and
+    /// the error `(R₁R₂u)·(R₀ᵀL)`.
+    pub(crate) fn values<const L: usize>(
+        &self,
+        goal: &Goal,
+        t: &[f64; L],
+        only: Option<usize>,
+    ) -> [[Value; 4]; L] {
+        let a = first_position_joint(self.search);
+        let (h1, h2, h3) = (&self.h[a], &self.h[a + 1], &self.h[a + 2]);
+        let reach = self.reach(goal, t);
         // R₁ᵀL = L∥ + c₁·L⊥ − s₁·(h1 × L).
+        let last = &reach.last;
         let last_along = V::along(h1, last.dot_with(h1));
-        let last_across = last.minus(&last_along);
-        let last_turned = last.crossed_by(h1);
+        let last_parts = [last_along, last.minus(&last_along), last.crossed_by(h1)];
         let mut out = [[Value {
             error: 0.0,
             margin: 0.0,
         }; 4]; L];
-        for (i, third) in thirds.iter().enumerate() {
+        for i in 0..2 {
             if only.is_some_and(|b| b / 2 != i) {
                 continue;
             }
-            // Subproblem 2 (as in `shoulder_pair`).
-            let moved = lane::rotate(h3, third, &p).offset(&(c3 - o));
-            let a2 = moved.dot_with(h2);
-            let per_sin2 = 1.0 / self.shoulder_sin2;
-            let alpha = (a1 - a2 * self.shoulder_cosine) * per_sin2;
-            let beta = (a2 - a1 * self.shoulder_cosine) * per_sin2;
-            let in_plane = V::along(h1, alpha).plus(&V::along(h2, beta));
-            let radius = (target.norm_squared() + moved.norm_squared()) * 0.5;
-            let gamma2 = (radius - in_plane.norm_squared()) * per_sin2;
-            let across = V::along(&self.shoulder_cross, gamma2.max(0.0).sqrt());
-            let margin =
-                reach_margin.min(gamma2 * self.shoulder_sin2 / radius.max(f64::MIN_POSITIVE));
-            let across_h2 = moved.norm_squared() - a2 * a2;
-            let per_across_h2 = one / across_h2;
-            let h2_by_moved = moved.crossed_by(h2);
+            let pair = self.shoulder_pair(&reach, i);
             // R₂u = u∥ + c₂·u⊥ + s₂·(h2 × u), dotted with the three parts of R₁ᵀL.
-            let u = lane::rotate(h3, third, &h4);
+            let u = lane::rotate(h3, &reach.thirds[i], &reach.h4);
             let u_along = V::along(h2, u.dot_with(h2));
-            let parts = [u_along, u.minus(&u_along), u.crossed_by(h2)];
-            let dots = parts.map(|part| {
-                [
-                    part.dot(&last_along),
-                    part.dot(&last_across),
-                    part.dot(&last_turned),
-                ]
-            });
+            let u_parts = [u_along, u.minus(&u_along), u.crossed_by(h2)];
+            let dots = u_parts.map(|part| last_parts.map(|l| part.dot(&l)));
             for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
                 if only.is_some_and(|b| b % 2 != j) {
                     continue;
                 }
-                let common = in_plane.plus(&across.scaled(X::splat(sign)));
-                let c1 = across_h1.above(
-                    f64::MIN_POSITIVE,
-                    (common.dot(&target) - a1 * a1) * per_across_h1,
-                    one,
-                );
-                let s1 = across_h1.above(
-                    f64::MIN_POSITIVE,
-                    common.dot(&target_by_h1) * per_across_h1,
-                    zero,
-                );
-                let c2 = across_h2.above(
-                    f64::MIN_POSITIVE,
-                    (common.dot(&moved) - a2 * a2) * per_across_h2,
-                    one,
-                );
-                let s2 = across_h2.above(
-                    f64::MIN_POSITIVE,
-                    common.dot(&h2_by_moved) * per_across_h2,
-                    zero,
-                );
-                let with = |d: &[X<L>; 3]| d[0] + c1 * d[1] - s1 * d[2];
-                let error =
-                    with(&dots[0]) + c2 * with(&dots[1]) + s2 * with(&dots[2]) - self.wrist_cosine;
+                let ShoulderTurns { first, second } = Self::shoulder_turns(&reach, &pair, sign);
+                let with = |d: &[X<L>; 3]| d[0] + first.c * d[1] - first.s * d[2];
+                let error = with(&dots[0]) + second.c * with(&dots[1]) + second.s * with(&dots[2])
+                    - self.wrist_cosine;
                 for (lane, values) in out.iter_mut().enumerate() {
                     values[2 * i + j] = Value {
                         error: error.0[lane],
-                        margin: margin.0[lane],
+                        margin: pair.margin.0[lane],
                     };
                 }
             }
@@ -452,7 +401,18 @@ impl Geometry {
     /// All six angles of `branch` at search angle `t` (the wrist pair from the remaining
     /// rotation).
     pub(crate) fn angles(&self, goal: &Goal, t: f64, branch: usize) -> [Turn; 6] {
-        let (turns, _) = self.position(goal, Turn::of(t), branch);
+        let reach = self.reach(goal, &[t]);
+        let pair = self.shoulder_pair(&reach, branch / 2);
+        let sign = if branch.is_multiple_of(2) { 1.0 } else { -1.0 };
+        let ShoulderTurns { first, second } = Self::shoulder_turns(&reach, &pair, sign);
+        // Unit pairs again (the shoulder turns are exact only inside the domain).
+        let unit = |turn: lane::Turns<1>| Turn::from_cos_sin(turn.c.0[0], turn.s.0[0]);
+        let a = first_position_joint(self.search);
+        let mut turns = [Turn::ZERO; 4];
+        turns[3 - 3 * a] = Turn::of(t); // the search joint: 3 when a = 0, 0 when a = 1
+        turns[a] = unit(first);
+        turns[a + 1] = unit(second);
+        turns[a + 2] = unit(reach.thirds[branch / 2]);
         // M = (R₀R₁R₂R₃)ᵀ·rotation = R₄R₅.
         let mut m = goal.rotation;
         for (k, turn) in turns.iter().enumerate() {

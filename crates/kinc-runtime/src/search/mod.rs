@@ -88,6 +88,12 @@ impl scan::Branches for TargetBranches<'_> {
         self.geometry.values(self.goal, t, None)
     }
 
+    fn one_at(&self, t: &[f64; LANES], b: usize) -> [branches::Value; LANES] {
+        self.geometry
+            .values(self.goal, t, Some(b))
+            .map(|values| values[b])
+    }
+
     fn one(&self, t: f64, b: usize) -> branches::Value {
         self.geometry.values(self.goal, &[t], Some(b))[0][b]
     }

@@ -76,6 +76,8 @@ pub(crate) trait Branches {
     fn all(&self, t: &[f64; LANES]) -> [[Value; BRANCHES]; LANES];
     /// Branch `b`'s value at `t` alone (refinement follows one branch, at a third of the cost).
     fn one(&self, t: f64, b: usize) -> Value;
+    /// Branch `b`'s value at [`LANES`] search angles `t` at once.
+    fn one_at(&self, t: &[f64; LANES], b: usize) -> [Value; LANES];
 }
 
 /// The branch functions being scanned, and the domain boundaries located so far.
@@ -439,16 +441,22 @@ where
     // Near the boundary a branch varies like the square root of the distance to it, and can
     // cross zero twice between the boundary and the inside sample: sample evenly in that
     // root (densely near the boundary) and bracket every sign change.
+    let mut samples = [(0.0, inside.value); BOUNDARY_SAMPLES];
+    for (k, sample) in (1..).zip(&mut samples) {
+        let s = k as f64 / BOUNDARY_SAMPLES as f64;
+        sample.0 = end.t + (inside.t - end.t) * s * s;
+    }
+    // The last is the inside sample, already known.
+    for chunk in samples[..BOUNDARY_SAMPLES - 1].chunks_mut(LANES) {
+        let last = chunk[chunk.len() - 1].0;
+        let angles = core::array::from_fn(|i| chunk.get(i).map_or(last, |s| s.0));
+        for (sample, value) in chunk.iter_mut().zip(f.branches.one_at(&angles, b)) {
+            sample.1 = value;
+        }
+    }
     let mut previous = (end.t, end.value.error);
     let mut crossed = false;
-    for k in 1..=BOUNDARY_SAMPLES {
-        let s = k as f64 / BOUNDARY_SAMPLES as f64;
-        let t = end.t + (inside.t - end.t) * s * s;
-        let value = if k == BOUNDARY_SAMPLES {
-            inside.value
-        } else {
-            f.branches.one(t, b)
-        };
+    for (t, value) in samples {
         if value.margin < 0.0 {
             continue;
         }
