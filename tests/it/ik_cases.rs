@@ -355,13 +355,13 @@ pub(crate) fn miss_nothing_a_numeric_search_finds(
     chain: &Chain,
     poses: usize,
 ) -> String {
-    let analysis = Analysis::of(&chain);
-    let solver = Solver::new(&chain, &analysis);
+    let analysis = Analysis::of(chain);
+    let solver = Solver::new(chain, &analysis);
     let mut random = rng(5);
     let (mut found_by_search, mut sources_found) = (0, 0);
     for _ in 0..poses {
-        let q = random_configuration(&chain, &mut random);
-        let target = kinc::eval::fk(&chain, &q);
+        let q = random_configuration(chain, &mut random);
+        let target = kinc::eval::fk(chain, &q);
         let hold = analysis.free.map(|f| (f, q[f]));
         let closed: Vec<Vec<f64>> = solver
             .solve(&target, hold.map(|(_, v)| v))
@@ -370,11 +370,11 @@ pub(crate) fn miss_nothing_a_numeric_search_finds(
             .collect();
         let task = &analysis.task;
         let found = match chain.dof() {
-            3 => numeric_search::<3>(&chain, task, &target, hold),
-            4 => numeric_search::<4>(&chain, task, &target, hold),
-            5 => numeric_search::<5>(&chain, task, &target, hold),
-            6 => numeric_search::<6>(&chain, task, &target, hold),
-            _ => numeric_search::<7>(&chain, task, &target, hold),
+            3 => numeric_search::<3>(chain, task, &target, hold),
+            4 => numeric_search::<4>(chain, task, &target, hold),
+            5 => numeric_search::<5>(chain, task, &target, hold),
+            6 => numeric_search::<6>(chain, task, &target, hold),
+            _ => numeric_search::<7>(chain, task, &target, hold),
         };
         sources_found += usize::from(
             found
