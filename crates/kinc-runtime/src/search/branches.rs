@@ -378,7 +378,8 @@ impl Geometry {
             let u = lane::rotate(h3, &reach.thirds[i], &reach.h4);
             let u_along = V::along(h2, u.dot_with(h2));
             let u_parts = [u_along, u.minus(&u_along), u.crossed_by(h2)];
-            let dots = u_parts.map(|part| last_parts.map(|l| part.dot(&l)));
+            let dots: [[X<L>; 3]; 3] =
+                core::array::from_fn(|k| core::array::from_fn(|l| u_parts[k].dot(&last_parts[l])));
             for (j, sign) in [1.0, -1.0].into_iter().enumerate() {
                 if only.is_some_and(|b| b % 2 != j) {
                     continue;

@@ -18,7 +18,7 @@ impl<const L: usize> X<L> {
 
     #[inline(always)]
     fn map(self, f: impl Fn(f64) -> f64) -> X<L> {
-        X(self.0.map(f))
+        X(core::array::from_fn(|i| f(self.0[i])))
     }
 
     #[inline(always)]

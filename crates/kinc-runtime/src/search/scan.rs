@@ -24,6 +24,11 @@ const SPLIT: usize = 8;
 /// when [`classify`] rules out roots in a coarse step.
 const BEND: f64 = 4.0;
 
+/// Coarse samples closer to the end of a branch's domain than this margin are not trusted to
+/// show how the branch bends (it bends ever faster towards the end): [`classify`] leaves
+/// their steps to the finer grid.
+const SETTLED: f64 = 1e-2;
+
 /// A finer grid step next to a sample where some branch's margin is within this of zero is
 /// scanned again at [`REFINE`] times the resolution.
 const NEAR_END: f64 = 3e-3;
@@ -108,7 +113,7 @@ where
         g.0 = at(k);
     }
     evaluate(f, &mut grid);
-    let grid = grid.map(|g| g.1);
+    let grid: [[Value; BRANCHES]; SAMPLES] = core::array::from_fn(|k| grid[k].1);
     // Coarse samples `k - 1 ..= k + 2` around step `k`, with angles increasing through it.
     let around = |k: usize| -> [Sample; 4] {
         core::array::from_fn(|i| {
@@ -185,24 +190,40 @@ enum Step {
 
 /// What the coarse step between the middle two of four consecutive coarse samples of a
 /// branch holds. The branch is taken to bend at most [`BEND`] times as much as the samples
-/// show. Inside its domain (and not near its end) at all four samples, the step is quiet
-/// if both ends are the same sign and farther from zero than the bent branch could reach
-/// between them, and a single crossing if the ends differ in sign and the branch is too
-/// steep for the bend to turn it back. Outside its domain at all four, it is quiet if the
-/// margin stays far enough below zero (by the same bound) to hold no island of the domain.
+/// show (twice that towards a neighbour outside its domain, whose bend is unknown). Inside
+/// its domain (by at least [`SETTLED`]) at both ends, the step is quiet if both ends are the
+/// same sign and farther from zero than the bent branch could reach between them, and a
+/// single crossing if the ends differ in sign and the branch is too steep for the bend to
+/// turn it back. Outside its domain at both ends, it is quiet if the margin stays far enough
+/// below zero (by the same bound on the margin) to hold no island of the domain.
 fn classify(values: &[Value; 4]) -> Step {
-    // The largest second difference, and how far that bend can take the branch from the
-    // straight line between the step's ends (an eighth of it) or turn its slope (a half).
-    let bend = |x: [f64; 4]| {
-        BEND * f64::max(
-            (x[0] - 2.0 * x[1] + x[2]).abs(),
-            (x[1] - 2.0 * x[2] + x[3]).abs(),
-        )
+    // The largest second difference over the samples that qualify, and how far that bend can
+    // take the branch from the straight line between the step's ends (an eighth of it) or
+    // turn its slope (a half); `None` when neither end's second difference qualifies.
+    let bend = |x: [f64; 4], qualifies: [bool; 4]| {
+        let before = (qualifies[0] && qualifies[1] && qualifies[2])
+            .then(|| (x[0] - 2.0 * x[1] + x[2]).abs());
+        let after = (qualifies[1] && qualifies[2] && qualifies[3])
+            .then(|| (x[1] - 2.0 * x[2] + x[3]).abs());
+        match (before, after) {
+            (None, None) => None,
+            (a, b) => Some(BEND * a.unwrap_or(0.0).max(b.unwrap_or(0.0))),
+        }
     };
+    let inside = values.map(|v| v.margin >= SETTLED);
     let margins = values.map(|v| v.margin);
-    if values.iter().all(|v| v.margin >= NEAR_END) {
+    if inside[1] && inside[2] {
         let e = values.map(|v| v.error);
-        let bend = bend(e);
+        let Some(bend) = bend(e, inside) else {
+            return Step::Fine;
+        };
+        // With a neighbour outside the domain only one side's bend is known: the branch may
+        // bend more towards the missing side, so the bound is doubled there.
+        let bend = if inside[0] && inside[3] {
+            bend
+        } else {
+            2.0 * bend
+        };
         if !crosses(e[1], e[2]) {
             if e[1].abs().min(e[2].abs()) > bend / 8.0 {
                 return Step::Quiet;
@@ -210,8 +231,9 @@ fn classify(values: &[Value; 4]) -> Step {
         } else if (e[2] - e[1]).abs() > bend / 2.0 {
             return Step::Crossing;
         }
-    } else if margins.iter().all(|&m| m < -ISLAND)
-        && -margins[1].max(margins[2]) > bend(margins) / 8.0
+    } else if margins[1] < 0.0
+        && margins[2] < 0.0
+        && bend(margins, [true; 4]).is_some_and(|bend| -margins[1].max(margins[2]) > bend / 8.0)
     {
         return Step::Quiet;
     }
