@@ -191,6 +191,14 @@ pub(crate) struct Turns<const L: usize> {
 
 impl<const L: usize> Turns<L> {
     pub(crate) fn of(angles: &[f64; L]) -> Turns<L> {
+        if L == 1 {
+            // One angle: the library's, faster than the vectorisable form at one lane.
+            let (s, c) = crate::math::sin_cos(angles[0]);
+            return Turns {
+                c: X::splat(c),
+                s: X::splat(s),
+            };
+        }
         let (s, c) = crate::lanes::sin_cos(angles);
         Turns { c: X(c), s: X(s) }
     }
