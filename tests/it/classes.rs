@@ -42,6 +42,7 @@ const EXPECTED: &[(&str, &str)] = &[
     ("planar_3r.yaml", "planar-RRR"),
     ("planar_pr.yaml", "planar-PR"),
     ("puma560.yaml", "spherical-wrist/parallel-elbow"),
+    ("rizon4.yaml", "free-joint/search/offset-wrist/reversed"),
     ("roger.yaml", "planar-RR"),
     ("rx160.yaml", "spherical-wrist/parallel-elbow"),
     ("stanford.yaml", "spherical-wrist/prismatic-reach"),

@@ -94,7 +94,8 @@ fn stated_axis_relations_hold_in_the_generated_jacobian() {
                 }
             }
         }
-        let family = chain.ik_class.split('/').next().unwrap_or_default();
+        let class = chain.ik_class.trim_start_matches("free-joint/");
+        let family = class.split('/').next().unwrap_or_default();
         let method_of_class = match family {
             "numeric" | "search" => family,
             _ => "closed-form",

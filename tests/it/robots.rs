@@ -966,3 +966,15 @@ fn gen3_matches_the_kortex_urdf() {
         None,
     );
 }
+
+#[test]
+fn rizon4_matches_the_vendor_urdf() {
+    // Ours writes the URDF's rounded pi (3.141592654, 4e-10 off) exactly.
+    compare_with_reference_urdf(
+        "rizon4.yaml",
+        "offset-wrist/rizon4.urdf",
+        &[("base_link", "flange")],
+        1e-9,
+        Some(1e-8),
+    );
+}

@@ -1,7 +1,8 @@
 //! The search classes on real offset-wrist arms (FANUC CRX-10iA, UFactory xArm 6, Rokae xMate
-//! CR7, the shipped xArm 6): recognised, and complete: the source configuration of random
-//! poses recovered, every solution exact by FK, nothing a multi-start numeric search finds
-//! missed.
+//! CR7, the shipped xArm 6) and on a 7-DOF arm that is not SRS with one joint given (Flexiv
+//! Rizon 4, its URDF and the shipped file): recognised, and complete: the source
+//! configuration of random poses recovered, every solution exact by FK, nothing a multi-start
+//! numeric search finds missed.
 
 use kinc::chain::Chain;
 use kinc::ik::{Analysis, Solver};
@@ -26,6 +27,21 @@ const ARMS: &[(&str, &str, &str, &str)] = &[
         "xMateCR7_base",
         "xMateCR7_link6",
         "search/offset-wrist",
+    ),
+    (
+        "urdf/offset-wrist/rizon4.urdf",
+        "base_link",
+        "flange",
+        "free-joint/search/offset-wrist/reversed",
+    ),
+];
+
+/// The shipped robots with a search class, and the class each must get.
+const SHIPPED: &[(&str, &str)] = &[
+    ("robots/xarm6.yaml", "search/offset-wrist/reversed"),
+    (
+        "robots/rizon4.yaml",
+        "free-joint/search/offset-wrist/reversed",
     ),
 ];
 
@@ -72,7 +88,8 @@ fn round_trips(label: &str, chain: &Chain, analysis: &Analysis, trips: usize) ->
     for _ in 0..trips {
         let q = random_configuration(chain, &mut random);
         let target = kinc::eval::fk(chain, &q);
-        let solutions = solver.solve(&target, None);
+        // A 7-DOF arm's given joint at the source's value.
+        let solutions = solver.solve(&target, analysis.free.map(|f| q[f]));
         for s in &solutions {
             let e = residual(chain, &s.q, &target);
             assert!(
@@ -94,11 +111,11 @@ fn offset_wrist_arms_are_search_classes_and_recover_every_configuration() {
     let files = ARMS
         .iter()
         .map(|(file, base, tip, class)| (fixture(file), Some((*base, *tip)), *class))
-        .chain([(
-            workspace_root().join("robots/xarm6.yaml"),
-            None,
-            "search/offset-wrist/reversed",
-        )]);
+        .chain(
+            SHIPPED
+                .iter()
+                .map(|(file, class)| (workspace_root().join(file), None, *class)),
+        );
     for (path, ends, class) in files {
         let label = path.display().to_string();
         let chain = load(&path, ends);
@@ -126,12 +143,13 @@ fn offset_wrist_arms_miss_nothing_a_numeric_search_finds() {
             COMPLETENESS_POSES,
         ));
     }
-    let shipped = "robots/xarm6.yaml";
-    let chain = load(&workspace_root().join(shipped), None);
-    report.push(crate::ik_cases::miss_nothing_a_numeric_search_finds(
-        shipped,
-        &chain,
-        COMPLETENESS_POSES,
-    ));
+    for (shipped, _) in SHIPPED {
+        let chain = load(&workspace_root().join(shipped), None);
+        report.push(crate::ik_cases::miss_nothing_a_numeric_search_finds(
+            shipped,
+            &chain,
+            COMPLETENESS_POSES,
+        ));
+    }
     eprintln!("{}", report.join("\n"));
 }

@@ -31,7 +31,7 @@ pub use batch::fk_batch;
 /// module and the generated items the public traits expect. kinc writes the version it
 /// generates for into every file; it changes whenever generated code would no longer compile
 /// or run correctly against another runtime.
-pub const INTERFACE: u32 = 4;
+pub const INTERFACE: u32 = 5;
 
 /// Fails compilation (when evaluated in a constant) unless `generated_for` is [`INTERFACE`].
 ///

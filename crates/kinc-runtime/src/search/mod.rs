@@ -30,11 +30,12 @@
 //!     search: Search::Fourth,
 //!     invert_target: false,
 //!     outputs: [(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, 1.0), (5, 1.0)],
+//!     given: None,
 //! };
 //! let q = [0.3, -0.4, 0.9, 0.5, -1.1, 0.7];
 //! let target = arm.poe.fk(&q);
 //! let mut found = Candidates::<6, 32>::new();
-//! offset_wrist(&arm, &target, &mut found);
+//! offset_wrist(&arm, &target, 0.0, &mut found);
 //! let hit = found.as_slice().iter().any(|c| c.iter().zip(&q).all(|(a, b)| (a - b).abs() < 1e-9));
 //! assert!(hit);
 //! ```
@@ -75,6 +76,74 @@ pub struct OffsetWrist {
     pub invert_target: bool,
     /// For each solved joint, the chain variable it gives and the sign (`q = sign · θ`).
     pub outputs: [(usize, f64); 6],
+    /// The joint the caller gives, for a 7-DOF chain solved with one joint given.
+    pub given: Option<GivenJoint>,
+}
+
+/// The joint of a 7-DOF chain that the caller gives, as [`OffsetWrist`] holds it: the table's
+/// geometry is the chain's with this joint at zero, and a call turns the solved joints after it
+/// (and the tip) about its axis first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GivenJoint {
+    /// Its unit axis in the zero configuration (in the solved chain's frame).
+    pub axis: Vec3,
+    /// A point on its axis.
+    pub point: Vec3,
+    /// How many of the six solved joints come before it (those after it move with it).
+    pub before: usize,
+    /// The chain variable it is, and the sign (`q = sign · θ`).
+    pub output: (usize, f64),
+}
+
+impl OffsetWrist {
+    /// The six-joint table with the given joint turned by `theta`: the solved joints after it,
+    /// the wrist or shoulder point when its pair is after it, and the tip moved about its axis.
+    fn turned(&self, given: &GivenJoint, theta: f64) -> OffsetWrist {
+        let v = |a: &Vec3| Vector3::new(a[0], a[1], a[2]);
+        let axis = v(&given.axis);
+        let centre = v(&given.point);
+        let rotation =
+            nalgebra::Rotation3::from_axis_angle(&nalgebra::Unit::new_unchecked(axis), theta);
+        let moved = |p: Vector3<f64>| centre + rotation * (p - centre);
+        // Absolute joint points (and the tip's) from the offsets, moved after the given joint.
+        let mut points = [Vector3::zeros(); 7];
+        let mut point = Vector3::zeros();
+        for (i, offset) in self.poe.p.iter().enumerate() {
+            point += v(offset);
+            points[i] = if i >= given.before {
+                moved(point)
+            } else {
+                point
+            };
+        }
+        let mut table = *self;
+        for i in given.before..6 {
+            table.poe.h[i] = (rotation * v(&self.poe.h[i])).into();
+        }
+        for i in 0..7 {
+            let before = if i == 0 {
+                Vector3::zeros()
+            } else {
+                points[i - 1]
+            };
+            table.poe.p[i] = (points[i] - before).into();
+        }
+        let tip = nalgebra::Matrix3::from_fn(|r, c| self.poe.tip_rotation[r][c]);
+        let tip = rotation.matrix() * tip;
+        table.poe.tip_rotation = core::array::from_fn(|r| core::array::from_fn(|c| tip[(r, c)]));
+        if given.before <= 4 {
+            table.wrist = moved(v(&self.wrist)).into();
+        }
+        let shoulder_pair = match self.search {
+            Search::Fourth => 0,
+            Search::First => 1,
+        };
+        if given.before <= shoulder_pair {
+            table.shoulder = moved(v(&self.shoulder)).into();
+        }
+        table.given = None;
+        table
+    }
 }
 
 /// The branch functions of one target.
@@ -104,15 +173,26 @@ impl scan::Branches for TargetBranches<'_> {
 const SAME_CANDIDATE: f64 = 1e-7;
 
 /// Every candidate solution of `arm` for the 4×4 row-major tip pose `target`, into `out`
-/// (until it is full). Non-finite targets give none.
-pub fn offset_wrist<const CAP: usize>(
+/// (until it is full), with the given joint (if the arm has one) at `given`. Non-finite
+/// targets give none.
+pub fn offset_wrist<const N: usize, const CAP: usize>(
     arm: &OffsetWrist,
     target: &[[f64; 4]; 4],
-    out: &mut Candidates<6, CAP>,
+    given: f64,
+    out: &mut Candidates<N, CAP>,
 ) {
-    if target.iter().flatten().any(|x| !x.is_finite()) {
+    if target.iter().flatten().any(|x| !x.is_finite()) || !given.is_finite() {
         return;
     }
+    let given_joint = arm.given;
+    let turned;
+    let arm = match &arm.given {
+        Some(joint) => {
+            turned = arm.turned(joint, joint.output.1 * given);
+            &turned
+        }
+        None => arm,
+    };
     let mut rotation = Matrix3::from_fn(|r, c| target[r][c]);
     let mut position = Vector3::new(target[0][3], target[1][3], target[2][3]);
     if arm.invert_target {
@@ -127,9 +207,13 @@ pub fn offset_wrist<const CAP: usize>(
     };
     scan::zeros(&f, &mut |t, branch, singular| {
         let turns = geometry.angles(&goal, t, branch);
-        let mut q = [0.0; 6];
-        let mut sin = [0.0; 6];
-        let mut cos = [0.0; 6];
+        let mut q = [0.0; N];
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        if let Some(joint) = &given_joint {
+            let (s, c) = crate::math::sin_cos(given);
+            (q[joint.output.0], sin[joint.output.0], cos[joint.output.0]) = (given, s, c);
+        }
         for (turn, &(variable, sign)) in turns.iter().zip(&arm.outputs) {
             q[variable] = sign * turn.angle();
             sin[variable] = sign * turn.s;

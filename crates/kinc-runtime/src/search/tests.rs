@@ -28,6 +28,7 @@ fn crx() -> OffsetWrist {
         search: Search::Fourth,
         invert_target: false,
         outputs: [(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, 1.0), (5, 1.0)],
+        given: None,
     }
 }
 
@@ -54,6 +55,7 @@ fn xarm6() -> OffsetWrist {
         search: Search::First,
         invert_target: false,
         outputs: [(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0), (4, 1.0), (5, 1.0)],
+        given: None,
     }
 }
 
@@ -87,7 +89,7 @@ fn recovery(arm: &OffsetWrist, trips: usize, sample: impl Fn(&mut [f64; 6])) -> 
         sample(&mut q);
         let target = arm.poe.fk(&q);
         let mut found = Candidates::<6, 32>::new();
-        offset_wrist(arm, &target, &mut found);
+        offset_wrist(arm, &target, 0.0, &mut found);
         // A root at a branch's end is ill-conditioned (the branch varies like a square root
         // there): its candidate can be 1e-9 off, and the caller's polish on the exact model
         // makes it exact.
@@ -128,6 +130,6 @@ fn non_finite_targets_give_no_candidates() {
     let mut target = crx().poe.fk(&[0.1; 6]);
     target[0][3] = f64::NAN;
     let mut found = Candidates::<6, 32>::new();
-    offset_wrist(&crx(), &target, &mut found);
+    offset_wrist(&crx(), &target, 0.0, &mut found);
     assert!(found.is_empty());
 }

@@ -1377,7 +1377,7 @@ impl Executor {
             .map(|v| v.upper.unwrap_or(f64::INFINITY))
             .collect();
         let revolute: Vec<bool> = chain.variables.iter().map(|v| v.is_rotational()).collect();
-        let search = analysis.search.filter(|_| program.is_none() && dof == 6);
+        let search = analysis.search.filter(|_| program.is_none());
         let seeds = match (&program, &search) {
             (None, None) => numeric_seeds(&lower, &upper, &revolute),
             _ => Vec::new(),
@@ -1462,7 +1462,7 @@ impl Executor {
             }
             None if self.search.is_some() => {
                 let mut solutions = Solutions::<N, SEARCH_CANDIDATES>::new();
-                self.searched(target, &limits, &mut solutions);
+                self.searched(target, free, &limits, &mut solutions);
                 emit(&mut solutions, seed, &limits, out);
             }
             None => {
@@ -1503,15 +1503,17 @@ impl Executor {
         CURRENT_CHAIN.set(None);
     }
 
-    /// Runs the search solver (a 6-variable chain) and checks its candidates into `solutions`.
+    /// Runs the search solver (with the given joint, if any, at `free`) and checks its
+    /// candidates into `solutions`.
     fn searched<const N: usize, const CAP: usize>(
         &self,
         target: &Matrix4,
+        free: f64,
         limits: &Limits<N>,
         solutions: &mut Solutions<N, CAP>,
     ) {
         let Some(table) = &self.search else { return };
-        let raw = super::search::candidates::<N, CAP>(table, target);
+        let raw = super::search::candidates::<N, CAP>(table, target, free);
         let model = self.model(|q| self.chain.fk(q), limits);
         kinc_runtime::__private::finish(&raw, target, &model, solutions);
     }

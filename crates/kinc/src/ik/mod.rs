@@ -154,7 +154,7 @@ impl Analysis {
                     "no two consecutive axes of this 3-DOF spatial chain are parallel or intersect: kinc knows no closed form for its position".into(),
                 )
             }),
-            6 => six(chain, &zero, None).or_else(|| offset_wrist(chain, &zero)).unwrap_or_else(|| {
+            6 => six(chain, &zero, None).or_else(|| offset_wrist(chain, &zero, None)).unwrap_or_else(|| {
                 Analysis::unsolved(
                     chain,
                     &zero,
@@ -162,19 +162,19 @@ impl Analysis {
                 )
             }),
             7 => {
-                for free in [2, 6, 0, 4, 1, 3, 5] {
-                    if remainder_is_redundant(chain, free) {
-                        continue;
-                    }
-                    if let Some(analysis) = six(chain, &zero, Some(free)) {
-                        return analysis;
-                    }
-                }
-                Analysis::numeric(
-                    chain,
-                    None,
-                    "no joint, when given by the caller, leaves a 6-DOF remainder with a closed form".into(),
-                )
+                // A closed form with some joint given, else a search.
+                let order = [2, 6, 0, 4, 1, 3, 5];
+                let remainders = order.iter().filter(|&&free| !remainder_is_redundant(chain, free));
+                let closed = remainders.clone().find_map(|&free| six(chain, &zero, Some(free)));
+                closed
+                    .or_else(|| remainders.clone().find_map(|&free| offset_wrist(chain, &zero, Some(free))))
+                    .unwrap_or_else(|| {
+                        Analysis::numeric(
+                            chain,
+                            None,
+                            "no joint, when given by the caller, leaves a 6-DOF remainder with a closed form or a search class".into(),
+                        )
+                    })
             }
             n @ (4 | 5) => pan_pitch(chain, &zero).unwrap_or_else(|| {
                 Analysis::unsolved(
@@ -207,6 +207,7 @@ impl Analysis {
             return Err(FreeJointError::Redundant);
         }
         six(chain, &zero, Some(free))
+            .or_else(|| offset_wrist(chain, &zero, Some(free)))
             .map(|analysis| analysis.measured(chain))
             .ok_or(FreeJointError::NoClosedForm)
     }
@@ -727,7 +728,7 @@ const SIX_JOINT_PATTERNS: &[SixJointPattern] = &[
 
 /// The six solved lines of `zero` with joint `free` at displacement `theta` (removed, and the
 /// lines after it moved by it).
-fn solved_view(zero: &ZeroPose, free: Option<usize>, theta: f64) -> ZeroPose {
+pub(super) fn solved_view(zero: &ZeroPose, free: Option<usize>, theta: f64) -> ZeroPose {
     let Some(f) = free else { return zero.clone() };
     let motion = geometry::line_motion(&zero.lines[f], theta);
     let lines = zero

@@ -104,7 +104,11 @@ impl<'a> Solver<'a> {
         let mut out = Collect::<N>(Vec::new());
         match (&self.analysis.plan, &self.analysis.search) {
             (None, Some(table)) => {
-                let raw = super::search::candidates::<N, SEARCH_CANDIDATES>(table, &target_matrix);
+                let raw = super::search::candidates::<N, SEARCH_CANDIDATES>(
+                    table,
+                    &target_matrix,
+                    free.unwrap_or(0.0),
+                );
                 kinc_runtime::__private::finish(&raw, &target_matrix, &exact, &mut out);
             }
             (Some(plan), _) => {

@@ -83,6 +83,11 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
         }
         None if analysis.search.is_some() => {
             let table = analysis.search.as_ref().map(search_table);
+            let (free_param, free_value) = if analysis.free.is_some() {
+                (quote!(free), quote!(free))
+            } else {
+                (quote!(_free), quote!(0.0))
+            };
             let raw = Literal::usize_unsuffixed(crate::ik::SEARCH_CANDIDATES);
             let candidates = quote! {
                 /// The search solver's constant table: the idealized geometry it solves.
@@ -90,8 +95,8 @@ pub(crate) fn ik_items(chain: &Chain, analysis: &Analysis, name: &Ident) -> IkIt
 
                 /// The search's candidates for `target`, from the ideal geometry, before the
                 /// checks, refinement and limits that `ik` applies (runtime plumbing: private).
-                fn ik_candidates(target: &[[f64; 4]; 4], _free: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
-                    #rt::__private::search::offset_wrist(&Self::SEARCH, target, out);
+                fn ik_candidates(target: &[[f64; 4]; 4], #free_param: f64, out: &mut #rt::__private::Candidates<#n, #raw>) {
+                    #rt::__private::search::offset_wrist(&Self::SEARCH, target, #free_value, out);
                 }
             };
             (raw.clone(), finish_candidates(&n, &raw), candidates)
@@ -258,6 +263,25 @@ fn search_table(table: &OffsetWrist) -> TokenStream {
         Search::Fourth => quote!(Fourth),
     };
     let invert = table.invert_target;
+    let given = match &table.given {
+        Some(joint) => {
+            let (axis, point) = (v(&joint.axis), v(&joint.point));
+            let before = Literal::usize_unsuffixed(joint.before);
+            let (variable, sign) = (
+                Literal::usize_unsuffixed(joint.output.0),
+                float(joint.output.1),
+            );
+            quote! {
+                Some(::kinc_runtime::__private::search::GivenJoint {
+                    axis: #axis,
+                    point: #point,
+                    before: #before,
+                    output: (#variable, #sign),
+                })
+            }
+        }
+        None => quote!(None),
+    };
     let outputs = table.outputs.iter().map(|(variable, sign)| {
         let (variable, sign) = (Literal::usize_unsuffixed(*variable), float(*sign));
         quote!((#variable, #sign))
@@ -274,6 +298,7 @@ fn search_table(table: &OffsetWrist) -> TokenStream {
             search: ::kinc_runtime::__private::search::Search::#search,
             invert_target: #invert,
             outputs: [#(#outputs),*],
+            given: #given,
         }
     }
 }
