@@ -12,12 +12,16 @@ use kinc_tests::{ChainVisitor, conditioning, random_configuration, rng, workspac
 use nalgebra::Vector3;
 
 /// The arms probed, with the index of their wrist joint (the one whose zero aligns two axes).
-const ARMS: [(&str, usize); 5] = [
+const ARMS: [(&str, usize); 7] = [
     ("robots/ur5e.yaml", 4),
     ("robots/irb2400.yaml", 4),
     ("robots/puma560.yaml", 4),
     ("robots/iiwa14.yaml", 5),
     ("robots/gen3.yaml", 5),
+    // The search classes: joint 5 at 0 turns the xArm's axes 4 and 6 parallel, joint 6 at 0
+    // the Rizon's 5 and 7.
+    ("robots/xarm6.yaml", 4),
+    ("robots/rizon4.yaml", 5),
 ];
 /// Distances from the singularity: joint angles (rad) for the wrist and elbow bands.
 const ANGLE_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6];
@@ -25,12 +29,14 @@ const ANGLE_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6];
 const OFFSET_BANDS: [f64; 7] = [0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-3];
 /// Random configurations per band value and sign.
 const POSES: usize = 30;
-/// Poses (interpreter and generated counted apart) still lost in the known gap named in the
-/// test; was 1385 (135 empty, 1250 missed) before subproblems resolved near-degenerate cases,
-/// 75 before a subproblem that every angle solves tried more than one representative, and 65
-/// before flagged candidates that stalled next to a solution (or were refined only to
-/// 1e-12..1e-10) were walked along their valley.
-const KNOWN_LOST: usize = 26;
+/// Poses (interpreter and generated counted apart) still lost in the known gaps named in the
+/// test: 26 in the Gen3's shoulder band (was 1385 (135 empty, 1250 missed) before subproblems
+/// resolved near-degenerate cases, 75 before a subproblem that every angle solves tried more
+/// than one representative, and 65 before flagged candidates that stalled next to a solution
+/// (or were refined only to 1e-12..1e-10) were walked along their valley), and 29 of the
+/// search arms' 1620 elbow-band solves (xArm 6 14, Rizon 4 15; 320 before the scan
+/// extrapolated a branch to its domain's boundary, where a stretched elbow puts its root).
+const KNOWN_LOST: usize = 55;
 /// Answers with an unflagged singular solution in the known gap named in the test; was 271.
 const KNOWN_UNFLAGGED: usize = 9;
 /// Calibrated poses at and near q5 = 0 (of 2700 per arm) without a solution (the known gap
@@ -407,10 +413,12 @@ fn singular_and_near_singular_poses_lose_no_solution() {
         t.inexact == 0 && t.duplicates == 0 && t.unflagged <= KNOWN_UNFLAGGED,
         "inexact, duplicated or unflagged solutions"
     );
-    // Known gap (issue 10, item 4), measured, not yet resolved: the Gen3's shoulder band (the
+    // Known gaps (issue 10, item 4), measured, not yet resolved: the Gen3's shoulder band (the
     // probe reaches it with joint 2 near 0, which aligns axis 1 with the caller-given joint 3,
-    // so the remaining 6R is itself near-singular in its subproblem 2). Everything else,
-    // UR wrists at q5 = 0 included, loses nothing.
+    // so the remaining 6R is itself near-singular in its subproblem 2), and the search arms'
+    // elbow within 1e-12..1e-6 rad of full stretch (the root then lies within rounding of the
+    // end of its branch's domain). Everything else, UR wrists at q5 = 0 included, loses
+    // nothing.
     assert!(t.lost() <= KNOWN_LOST, "{}", probe.failures.join("\n"));
 }
 

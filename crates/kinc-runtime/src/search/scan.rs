@@ -407,16 +407,17 @@ where
     {
         return Probe::at(at, f.branches.one(at, b));
     }
-    // The margin crosses zero linearly at the boundary: regula falsi (Illinois) on it.
+    // The margin crosses zero linearly at the boundary: regula falsi (Illinois) on it, with
+    // the Illinois weights apart from the values (the inside value's margin stays true).
     let (mut a, mut z) = (inside.t, outside);
     let mut edge = inside.value;
-    let mut outer = f.branches.one(z, b).margin;
+    let (mut inner, mut outer) = (edge.margin, f.branches.one(z, b).margin);
     let mut side = 0i8;
     for _ in 0..BOUNDARY_STEPS {
         if (z - a).abs() <= WIDTH {
             break;
         }
-        let mut m = (a * outer - z * edge.margin) / (outer - edge.margin);
+        let mut m = (a * outer - z * inner) / (outer - inner);
         if !m.is_finite() || (m - a) * (m - z) >= 0.0 {
             m = 0.5 * (a + z);
         }
@@ -424,6 +425,7 @@ where
         if v.margin >= 0.0 {
             a = m;
             edge = v;
+            inner = v.margin;
             if v.margin <= EDGE_MARGIN {
                 break;
             }
@@ -435,7 +437,7 @@ where
             z = m;
             outer = v.margin;
             if side == -1 {
-                edge.margin *= 0.5;
+                inner *= 0.5;
             }
             side = -1;
         }
@@ -492,7 +494,23 @@ where
         }
         previous = (t, value.error);
     }
-    if !crossed && end.value.error.abs() <= TANGENT {
+    // The located boundary is only within `WIDTH` of the true one, where the branch still
+    // moves like the root of the distance: its value at the boundary itself, extrapolated
+    // linearly in the root of the margin from the first sample inside, tells whether a root
+    // lies between the two (the elbow at or within 1e-7 rad of full stretch puts one there).
+    let at_boundary = samples
+        .iter()
+        .find(|(_, value)| value.margin > end.value.margin)
+        .map_or(end.value.error, |(_, value)| {
+            let (s0, s1) = (
+                crate::math::sqrt(end.value.margin.max(0.0)),
+                crate::math::sqrt(value.margin),
+            );
+            end.value.error - (value.error - end.value.error) * s0 / (s1 - s0)
+        });
+    if crosses(at_boundary, end.value.error)
+        || (!crossed && end.value.error.abs().min(at_boundary.abs()) <= TANGENT)
+    {
         found(end.t, b, true);
     }
     end

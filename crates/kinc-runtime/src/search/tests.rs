@@ -133,3 +133,37 @@ fn non_finite_targets_give_no_candidates() {
     offset_wrist(&crx(), &target, 0.0, &mut found);
     assert!(found.is_empty());
 }
+
+/// With the elbow exactly at full stretch the root lies at the end of its branch's domain,
+/// which the scan locates only to within `WIDTH`, where the branch still moves like the root
+/// of the distance: the scan extrapolates it to the boundary (this pose's source was missed).
+#[test]
+fn a_root_at_the_end_of_a_branch_is_found() {
+    let arm = xarm6();
+    // robots/xarm6.yaml joint values, the elbow exactly stretched; the reversed chain's
+    // angles are their negatives in reverse order.
+    let q = [
+        0.016903015106473518,
+        1.776311475628884,
+        -2.733184269114748,
+        5.209438641256392,
+        0.9037220912842308,
+        0.9671282953355487,
+    ];
+    let source: [f64; 6] = core::array::from_fn(|j| -q[5 - j]);
+    let target = arm.poe.fk(&source);
+    let mut found = Candidates::<6, 32>::new();
+    offset_wrist(&arm, &target, 0.0, &mut found);
+    let nearest = found
+        .as_slice()
+        .iter()
+        .map(|c| {
+            c.iter()
+                .zip(&source)
+                .map(|(a, b)| crate::subproblem::wrap(a - b).abs())
+                .fold(0.0, f64::max)
+        })
+        .fold(f64::INFINITY, f64::min);
+    // The caller's polish on the exact model takes the candidate home from there.
+    assert!(nearest < 1e-6, "nearest candidate {nearest:e} away");
+}
