@@ -8,7 +8,9 @@
 //! ([`branches`]). Each branch's zeros over a grid of the search joint are bracketed and
 //! refined ([`scan`]), and every zero gives one candidate; the caller checks and polishes the
 //! candidates on the exact model, as for the closed forms. The approach is the subproblem
-//! decomposition of IK-Geo (Elias and Wen, 2022).
+//! decomposition of IK-Geo (Elias and Wen, 2022). A 7-DOF arm that is not SRS (the Flexiv
+//! Rizon) is solved the same way with one joint given by the caller, when its other six are
+//! such a 6R for every value of it ([`GivenJoint`]).
 //!
 //! # Example
 //!
