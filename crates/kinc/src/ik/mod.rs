@@ -82,8 +82,8 @@ pub enum FreeJointError {
     /// are both spherical fixes the shoulder–wrist distance, and the arm still turns about
     /// that line).
     Redundant,
-    /// The six joints left have no closed form kinc knows.
-    NoClosedForm,
+    /// The six joints left have no closed form or search class kinc knows.
+    NoClass,
 }
 
 impl std::fmt::Display for FreeJointError {
@@ -93,7 +93,9 @@ impl std::fmt::Display for FreeJointError {
             FreeJointError::Redundant => {
                 "the six joints left are still redundant (their Jacobian is singular at every configuration): give another joint"
             }
-            FreeJointError::NoClosedForm => "the six joints left have no closed form",
+            FreeJointError::NoClass => {
+                "the six joints left have no closed form and no search class"
+            }
         })
     }
 }
@@ -197,7 +199,7 @@ impl Analysis {
     }
 
     /// The analysis of a 7-DOF chain with chain variable `free` given by the caller, when that
-    /// leaves a closed form for a general pose.
+    /// leaves a closed form or a search class for a general pose.
     pub fn with_free(chain: &Chain, free: usize) -> Result<Analysis, FreeJointError> {
         let zero = ZeroPose::of(chain).map_err(|_| FreeJointError::NotSevenJoints)?;
         if zero.len() != 7 || free >= 7 {
@@ -209,7 +211,7 @@ impl Analysis {
         six(chain, &zero, Some(free))
             .or_else(|| offset_wrist(chain, &zero, Some(free)))
             .map(|analysis| analysis.measured(chain))
-            .ok_or(FreeJointError::NoClosedForm)
+            .ok_or(FreeJointError::NoClass)
     }
 
     /// A numeric analysis for a chain no class fits, with the relations between its
